@@ -1,0 +1,12 @@
+"""Policy-Conditioned Value Functions for Stable-Baselines3."""
+
+import os
+
+from sb3_pcvf.pcac import PCAC
+
+# Read version from file
+version_file = os.path.join(os.path.dirname(__file__), "version.txt")
+with open(version_file) as file_handler:
+    __version__ = file_handler.read().strip()
+
+__all__ = ["PCAC"]

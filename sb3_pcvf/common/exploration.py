@@ -1,0 +1,67 @@
+"""Exploration in parameter space (thesis 3.3)."""
+
+import torch as th
+
+from sb3_pcvf.common.functional_policy import FunctionalPolicy
+
+
+def check_probability(name: str, value: float) -> None:
+    """
+    :param name: Option name, for the error message
+    :param value: Its value
+    """
+    if not 0.0 <= value <= 1.0:
+        raise ValueError(f"{name} must be a probability in [0, 1], got {value!r}")
+
+
+def check_exploration_options(noise_std: float, epsilon: float, random_policy_prob: float) -> None:
+    """
+    Raise a ``ValueError`` naming the first invalid exploration option.
+
+    :param noise_std: Must be >= 0
+    :param epsilon: Must be in [0, 1]
+    :param random_policy_prob: Must be in [0, 1], with ``epsilon + random_policy_prob <= 1``
+    """
+    if noise_std < 0:
+        raise ValueError(f"noise_std must be >= 0, got {noise_std!r}")
+    check_probability("epsilon", epsilon)
+    check_probability("random_policy_prob", random_policy_prob)
+    if epsilon + random_policy_prob > 1.0:
+        raise ValueError(f"epsilon + random_policy_prob must be <= 1, got {epsilon} + {random_policy_prob}")
+
+
+class ParameterExplorer:
+    """
+    Makes an exploration policy from an actor's parameter vector theta:
+
+    - with probability ``random_policy_prob``, a freshly initialised network, drawn like PyTorch's
+      ``nn.Linear`` default (every weight and bias uniform in +-1/sqrt(fan_in)), not a near-zero one;
+    - else with probability ``epsilon``, theta itself (so the critic sees the actor it improves);
+    - else theta + N(0, noise_std^2) on every parameter.
+
+    Draws come from torch's global generator, which SB3's ``set_random_seed`` seeds.
+
+    :param policy: The functional policy, for fresh initialisations
+    :param noise_std: Standard deviation of the parameter noise
+    :param epsilon: Probability of exploring with the unperturbed actor
+    :param random_policy_prob: Probability of exploring with a freshly initialised network
+    """
+
+    def __init__(self, policy: FunctionalPolicy, noise_std: float, epsilon: float, random_policy_prob: float) -> None:
+        check_exploration_options(noise_std, epsilon, random_policy_prob)
+        self.policy = policy
+        self.noise_std = noise_std
+        self.epsilon = epsilon
+        self.random_policy_prob = random_policy_prob
+
+    def __call__(self, params: th.Tensor) -> th.Tensor:
+        """
+        :param params: The actor's flat parameters ``(P,)``
+        :return: An exploration policy's flat parameters ``(P,)``, detached
+        """
+        draw = th.rand(()).item()
+        if draw < self.random_policy_prob:
+            return self.policy.init_params(1, device=params.device)[0]
+        if draw < self.random_policy_prob + self.epsilon:
+            return params.detach().clone()
+        return params.detach() + self.noise_std * th.randn_like(params)

@@ -1,0 +1,3 @@
+from sb3_pcvf.pcac.pcac import PCAC
+
+__all__ = ["PCAC"]

@@ -1,0 +1,214 @@
+"""Policy-Conditioned Actor Critic: State, Start State and State-Action variants (thesis 3.3, A.1)."""
+
+from typing import Any, ClassVar, Optional, TypeVar, Union
+
+import numpy as np
+import torch as th
+import torch.nn.functional as F
+from stable_baselines3.common.policies import BasePolicy
+from stable_baselines3.common.type_aliases import GymEnv, MaybeCallback, Schedule
+
+from sb3_pcvf.common.base_class import BasePCVF, Rollout
+from sb3_pcvf.common.buffers import FieldSpec
+from sb3_pcvf.common.policies import VALUE_INPUTS, PCVFPolicy
+from sb3_pcvf.common.returns import discounted_returns_to_go
+from sb3_pcvf.embeddings import check_embedding
+
+SelfPCAC = TypeVar("SelfPCAC", bound="PCAC")
+
+
+class PCAC(BasePCVF):
+    """
+    Policy-Conditioned Actor Critic (Griesbach 2022, "Improving Policy-Conditioned Value Functions").
+
+    The critic is given an embedding of the policy it evaluates and regresses Monte Carlo returns:
+
+    - ``value_input="state"`` (State PCAC, Algorithm 1): ``V(s_t, phi(pi)) ~ G_t``, the discounted
+      return-to-go of every step;
+    - ``value_input="start_state"`` (Start State PCAC, Algorithm 4): ``V(phi(pi)) ~ G_0``, one row per episode;
+    - ``value_input="state_action"`` (State-Action PCAC, Algorithm 5): ``Q(s_t, a_t, phi(pi)) ~ G_t``.
+
+    The actor ascends the critic's value of its own embedding (differentiable in its parameters), on
+    states sampled from the buffer. Exploration policies are parameter-noise copies of the actor
+    (see :class:`~sb3_pcvf.common.exploration.ParameterExplorer`); each is stored once in the buffer's
+    policy bank.
+
+    Time limits: a time-limit truncation ends the Monte Carlo sum as the thesis does (the discount
+    bounds the bias); to tell the critic the remaining time, wrap the env with sb3-contrib's
+    ``TimeFeatureWrapper``. To cut training rollouts to N steps while evaluating on the full episode,
+    make the training env with ``max_episode_steps=N`` (for example
+    ``make_vec_env("HalfCheetah-v5", env_kwargs=dict(max_episode_steps=300))``) and evaluate on an env
+    made without it. Under ``VecNormalize``, rows keep the normalised observations the exploration
+    policy acted on, and policies are embedded as functions of normalised observations.
+
+    :param policy: The policy model (``"MlpPolicy"``)
+    :param env: The environment (``Box`` observations and actions)
+    :param value_input: ``"state"``, ``"start_state"`` or ``"state_action"``
+    :param embedding: Policy embedding: ``"flat"``, ``"linear"``, ``"fingerprint"``, ``"random_probes"`` or ``"neuron"``
+    :param embedding_kwargs: Options of the embedding (``n_probes``, ``embedding_dim``, ...)
+    :param learning_rate: Actor learning rate (float or schedule)
+    :param critic_learning_rate: Critic learning rate, embedding included (float or schedule)
+    :param buffer_size: Maximum number of replay rows (transitions; episodes for ``"start_state"``)
+    :param batch_size: Minibatch size
+    :param critic_steps: Critic gradient steps per finished exploration episode
+    :param actor_steps: Actor gradient steps per finished exploration episode
+    :param gamma: Discount factor of the Monte Carlo returns
+    :param noise_std: Standard deviation of the parameter noise
+    :param epsilon: Probability of exploring with the unperturbed actor
+    :param random_policy_prob: Probability of exploring with a freshly initialised network
+    :param n_actors: Number of actors sharing the critic
+    :param replay_sampling: ``"uniform"`` or ``"recency"`` (policies weighted by ``(1 / age) ** recency_exponent``)
+    :param recency_exponent: Exponent of recency-weighted sampling
+    :param policy_kwargs: Extra arguments of the policy, e.g. ``net_arch=dict(pi=[64], vf=[512, 512, 512])``
+    :param stats_window_size: Episodes averaged for the rollout logs
+    :param tensorboard_log: Tensorboard log folder
+    :param verbose: 0 none, 1 training information, 2 debug
+    :param seed: Seed of the pseudo random generators
+    :param device: Torch device
+    :param _init_setup_model: Whether to build the networks at creation
+    """
+
+    policy_aliases: ClassVar[dict[str, type[BasePolicy]]] = {"MlpPolicy": PCVFPolicy}
+
+    def __init__(
+        self,
+        policy: Union[str, type[PCVFPolicy]],
+        env: Union[GymEnv, str],
+        value_input: str = "state",
+        embedding: str = "fingerprint",
+        embedding_kwargs: Optional[dict[str, Any]] = None,
+        learning_rate: Union[float, Schedule] = 1e-4,
+        critic_learning_rate: Union[float, Schedule] = 1e-3,
+        buffer_size: int = 200_000,
+        batch_size: int = 32,
+        critic_steps: int = 10,
+        actor_steps: int = 10,
+        gamma: float = 0.99,
+        noise_std: float = 0.1,
+        epsilon: float = 0.0,
+        random_policy_prob: float = 0.0,
+        n_actors: int = 1,
+        replay_sampling: str = "uniform",
+        recency_exponent: float = 1.1,
+        policy_kwargs: Optional[dict[str, Any]] = None,
+        stats_window_size: int = 100,
+        tensorboard_log: Optional[str] = None,
+        verbose: int = 0,
+        seed: Optional[int] = None,
+        device: Union[th.device, str] = "auto",
+        _init_setup_model: bool = True,
+    ) -> None:
+        if value_input not in VALUE_INPUTS:
+            raise ValueError(f"value_input must be one of {VALUE_INPUTS}, got {value_input!r}")
+        check_embedding(embedding, embedding_kwargs)
+        self.value_input = value_input
+        self.embedding = embedding
+        self.embedding_kwargs = embedding_kwargs
+        super().__init__(
+            policy,
+            env,
+            learning_rate=learning_rate,
+            critic_learning_rate=critic_learning_rate,
+            buffer_size=buffer_size,
+            batch_size=batch_size,
+            critic_steps=critic_steps,
+            actor_steps=actor_steps,
+            gamma=gamma,
+            noise_std=noise_std,
+            epsilon=epsilon,
+            random_policy_prob=random_policy_prob,
+            n_actors=n_actors,
+            replay_sampling=replay_sampling,
+            recency_exponent=recency_exponent,
+            policy_kwargs=policy_kwargs,
+            stats_window_size=stats_window_size,
+            tensorboard_log=tensorboard_log,
+            verbose=verbose,
+            seed=seed,
+            device=device,
+            _init_setup_model=_init_setup_model,
+        )
+
+    def _policy_options(self) -> dict[str, Any]:
+        return dict(value_input=self.value_input, embedding=self.embedding, embedding_kwargs=self.embedding_kwargs)
+
+    def _buffer_fields(self) -> FieldSpec:
+        obs_shape = self.observation_space.shape
+        action_shape = self.action_space.shape
+        assert obs_shape is not None and action_shape is not None
+        if self.value_input == "start_state":
+            return {"target": ((), np.float32)}
+        fields: FieldSpec = {"obs": (obs_shape, np.float32), "target": ((), np.float32)}
+        if self.value_input == "state_action":
+            fields["actions"] = (action_shape, np.float32)
+        return fields
+
+    def _store_rollout(self, rollout: Rollout) -> None:
+        returns = discounted_returns_to_go(rollout.rewards, self.gamma)
+        if self.value_input == "start_state":
+            rows = {"target": returns[:1]}
+        else:
+            rows = {"obs": rollout.obs, "target": returns}
+            if self.value_input == "state_action":
+                rows["actions"] = rollout.actions
+        self.replay_buffer.add(rollout.params, rows)
+
+    def _critic_inputs(self, data: dict[str, th.Tensor]) -> dict[str, th.Tensor]:
+        return {name: data[name] for name in ("obs", "actions") if name in data}
+
+    def train(self) -> None:
+        self.policy.set_training_mode(True)
+        self._update_learning_rates()
+        critic = self.policy.critic
+        critic_losses, actor_losses = [], []
+        for _ in range(self.critic_steps):
+            batch = self.replay_buffer.sample(self.batch_size)
+            embeddings = critic.embedding(batch.policy_params)[batch.policy_index]
+            values = critic(embeddings, **self._critic_inputs(batch.data))
+            critic_loss = F.mse_loss(values, batch.data["target"])
+            self._critic_gradient_step(critic_loss)
+            critic_losses.append(critic_loss.item())
+        for _ in range(self.actor_steps):
+            actor_loss = -self._actor_values().mean(dim=1).sum()
+            self._actor_gradient_step(actor_loss)
+            actor_losses.append(actor_loss.item() / self.n_actors)
+        self._n_updates += 1
+        self.logger.record("train/n_updates", self._n_updates, exclude="tensorboard")
+        if critic_losses:
+            self.logger.record("train/critic_loss", float(np.mean(critic_losses)))
+        if actor_losses:
+            self.logger.record("train/actor_loss", float(np.mean(actor_losses)))
+
+    def _actor_values(self) -> th.Tensor:
+        """
+        :return: The critic's values of every actor, ``(n_actors, n_states)``: on sampled states, or
+            ``(n_actors, 1)`` for the start-state critic; differentiable in the actors' parameters
+        """
+        params = self.policy.actor_params()
+        embeddings = self.policy.critic.embedding(params)
+        if self.value_input == "start_state":
+            return self.policy.critic(embeddings)[:, None]
+        obs = self.replay_buffer.sample_data(self.batch_size, ("obs",))["obs"]
+        inputs = {"obs": obs.repeat(self.n_actors, 1)}
+        if self.value_input == "state_action":
+            inputs["actions"] = self.functional_policy.forward(params, obs).reshape(self.n_actors * len(obs), -1)
+        values = self.policy.critic(embeddings.repeat_interleave(len(obs), dim=0), **inputs)
+        return values.reshape(self.n_actors, len(obs))
+
+    def learn(
+        self: SelfPCAC,
+        total_timesteps: int,
+        callback: MaybeCallback = None,
+        log_interval: Optional[int] = 4,
+        tb_log_name: str = "PCAC",
+        reset_num_timesteps: bool = True,
+        progress_bar: bool = False,
+    ) -> SelfPCAC:
+        return super().learn(
+            total_timesteps=total_timesteps,
+            callback=callback,
+            log_interval=log_interval,
+            tb_log_name=tb_log_name,
+            reset_num_timesteps=reset_num_timesteps,
+            progress_bar=progress_bar,
+        )
