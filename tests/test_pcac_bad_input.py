@@ -1,0 +1,72 @@
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium import spaces
+
+from sb3_pcvf import PCAC
+
+
+class DictObsEnv(gym.Env):
+    observation_space = spaces.Dict({"a": spaces.Box(-1, 1, (2,))})
+    action_space = spaces.Box(-1, 1, (1,))
+
+    def reset(self, *, seed=None, options=None):
+        return self.observation_space.sample(), {}
+
+    def step(self, action):
+        return self.observation_space.sample(), 0.0, False, False, {}
+
+
+class ImageObsEnv(DictObsEnv):
+    observation_space = spaces.Box(0, 255, (16, 16, 3), dtype=np.uint8)
+
+
+@pytest.mark.parametrize(
+    "kwargs, match",
+    [
+        (dict(value_input="action"), "value_input must be one of"),
+        (dict(embedding="graph"), "embedding must be one of"),
+        (dict(embedding_kwargs=dict(probes=3)), "unknown options"),
+        (dict(embedding_kwargs=dict(n_probes=0)), "n_probes"),
+        (dict(embedding="neuron", embedding_kwargs=dict(embedding_dim=0)), "embedding_dim"),
+        (dict(embedding="linear", embedding_kwargs=dict(embedding_dim=-2)), "embedding_dim"),
+        (dict(batch_size=0), "batch_size"),
+        (dict(buffer_size=0), "buffer_size"),
+        (dict(buffer_size=-5), "buffer_size"),
+        (dict(n_actors=0), "n_actors"),
+        (dict(noise_std=-0.1), "noise_std"),
+        (dict(epsilon=1.5), "epsilon"),
+        (dict(epsilon=-0.1), "epsilon"),
+        (dict(random_policy_prob=2.0), "random_policy_prob"),
+        (dict(random_policy_prob=-1e-3), "random_policy_prob"),
+        (dict(epsilon=0.6, random_policy_prob=0.6), "epsilon \\+ random_policy_prob"),
+        (dict(gamma=1.5), "gamma"),
+        (dict(critic_steps=-1), "critic_steps"),
+        (dict(replay_sampling="prioritized"), "replay_sampling must be one of"),
+        (dict(policy_kwargs=dict(net_arch=[64, 64])), "net_arch"),
+    ],
+)
+def test_bad_options_name_the_option(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        PCAC("MlpPolicy", "Pendulum-v1", **kwargs)
+
+
+@pytest.mark.parametrize(
+    "env, match",
+    [
+        ("CartPole-v1", "action space must be a continuous"),
+        (DictObsEnv(), "observation space must be a flat"),
+        (ImageObsEnv(), "observation space must be a flat"),
+    ],
+)
+def test_unsupported_spaces(env, match):
+    with pytest.raises(ValueError, match=match):
+        PCAC("MlpPolicy", env)
+
+
+def test_multi_discrete_actions_rejected():
+    env = DictObsEnv()
+    env.observation_space = spaces.Box(-1, 1, (2,))
+    env.action_space = spaces.MultiDiscrete([2, 3])
+    with pytest.raises(ValueError, match="action space must be a continuous"):
+        PCAC("MlpPolicy", env)
