@@ -2,6 +2,9 @@
 
 import os
 
+from sb3_pcvf.comparing import ComparingPCAC
+from sb3_pcvf.nstep import NStepPCAC
+from sb3_pcvf.pbvf import PAVF, PSSVF, PSVF
 from sb3_pcvf.pcac import PCAC
 
 # Read version from file
@@ -9,4 +12,4 @@ version_file = os.path.join(os.path.dirname(__file__), "version.txt")
 with open(version_file) as file_handler:
     __version__ = file_handler.read().strip()
 
-__all__ = ["PCAC"]
+__all__ = ["PAVF", "PCAC", "PSSVF", "PSVF", "ComparingPCAC", "NStepPCAC"]

@@ -1,0 +1,242 @@
+"""Comparing Policy-Conditioned Actor Critic: RL as binary classification (thesis 5.2, Algorithms 3 and 6)."""
+
+from typing import Any, ClassVar, Optional, TypeVar, Union
+
+import numpy as np
+import torch as th
+import torch.nn.functional as F
+from stable_baselines3.common.policies import BasePolicy
+from stable_baselines3.common.type_aliases import GymEnv, MaybeCallback, Schedule
+
+from sb3_pcvf.comparing.policies import ComparingPolicy, PairCritic
+from sb3_pcvf.pcac import PCAC
+
+SelfComparingPCAC = TypeVar("SelfComparingPCAC", bound="ComparingPCAC")
+
+COMPARING_VALUE_INPUTS = ("state", "start_state")
+ACTOR_LOSSES = ("logit", "bce")
+
+
+def comparison_targets(first: th.Tensor, second: th.Tensor, margin: float = 0.0) -> th.Tensor:
+    """
+    Classification targets of pairs of returns.
+
+    - ``margin = 0`` (thesis Algorithms 3 and 6): 1 if ``first > second``, 0 if ``first < second``, 0.5 on ties;
+    - ``margin > 0`` (thesis equation 14): 1 if ``first > second + margin``, else 0.
+
+    :param first: Returns of the first members ``(N,)``
+    :param second: Returns of the second members ``(N,)``
+    :param margin: Lead the first member needs to count as better
+    :return: Targets ``(N,)``
+    """
+    if margin == 0.0:
+        return 0.5 * (1.0 + th.sign(first - second))
+    return (first > second + margin).float()
+
+
+class ComparingPCAC(PCAC):
+    """
+    Comparing Policy-Conditioned Actor Critic (Griesbach 2022, section 5.2).
+
+    The replay buffer holds the rows of State PCAC (``value_input="state"``, Algorithm 3: every state
+    with its discounted return-to-go) or Start State PCAC (``"start_state"``, Algorithm 6: one return
+    per episode). The critic is a :class:`~sb3_pcvf.comparing.policies.PairCritic`: given two
+    (state, embedding) pairs, or two embeddings, it outputs the logit of the probability that the
+    first earned more. Critic step: a batch of ``batch_size`` rows is split in half into pairs,
+    labelled by :func:`comparison_targets`, and fitted by binary cross-entropy. Actor step: ``batch_size``
+    replay rows ``(s, pi)`` are compared with each actor *on the same state*, ``f(s, phi(pi_theta), s, phi(pi))``
+    (start state: ``f(phi(pi_theta), phi(pi))``), and the actor raises its chance of winning:
+
+    - ``actor_loss="logit"``: maximise the mean logit, as the thesis's implementation does;
+    - ``actor_loss="bce"``: minimise the cross-entropy of winning, ``-log sigmoid(logit)`` (the
+      classification loss suggested in section 5.2), whose gradient fades once the actor is judged
+      better, instead of pushing the logit on without bound.
+
+    The improvements proposed in section 5.2 and not tried there:
+
+    - ``symmetric=True``: an antisymmetric critic, ``f(a, b) = 1 - f(b, a)`` exactly by construction;
+      with it a pair and its mirror give the same loss, so mirroring the batch adds nothing;
+    - ``margin > 0``: equation 14, a win needs a lead of more than ``margin``, else the target is 0
+      ("not better"). With ``symmetric=True`` a close pair is labelled 0 in both orders, which the
+      antisymmetric critic best fits with 0.5: the margin then acts as a dead zone of ties.
+
+    Defaults: thesis Table 6, Comp State on Pendulum (critic ``[512, 512, 512]``, actor ``[64]``, 512
+    fingerprint probes). For Comp Start State the thesis used ``buffer_size=1000`` and 256 probes.
+
+    :param policy: The policy model (``"MlpPolicy"``)
+    :param env: The environment (``Box`` observations and actions)
+    :param value_input: ``"state"`` or ``"start_state"``
+    :param symmetric: Whether the critic is antisymmetric
+    :param margin: Lead a return needs over the other to count as better (>= 0)
+    :param actor_loss: ``"logit"`` or ``"bce"``
+    :param embedding: Policy embedding: ``"flat"``, ``"linear"``, ``"fingerprint"``, ``"random_probes"`` or ``"neuron"``
+    :param embedding_kwargs: Options of the embedding (``n_probes``, ``embedding_dim``, ...)
+    :param learning_rate: Actor learning rate (float or schedule)
+    :param critic_learning_rate: Critic learning rate, embedding included (float or schedule)
+    :param buffer_size: Maximum number of replay rows (transitions; episodes for ``"start_state"``)
+    :param batch_size: Rows per gradient step (``batch_size // 2`` pairs per critic step; >= 2)
+    :param critic_steps: Critic gradient steps per finished exploration episode
+    :param actor_steps: Actor gradient steps per finished exploration episode
+    :param gamma: Discount factor of the Monte Carlo returns
+    :param noise_std: Standard deviation of the parameter noise
+    :param epsilon: Probability of exploring with the unperturbed actor
+    :param random_policy_prob: Probability of exploring with a freshly initialised network
+    :param n_actors: Number of actors sharing the critic
+    :param replay_sampling: ``"uniform"`` or ``"recency"`` (policies weighted by ``(1 / age) ** recency_exponent``)
+    :param recency_exponent: Exponent of recency-weighted sampling
+    :param policy_kwargs: Extra arguments of the policy, e.g. ``net_arch=dict(pi=[64], vf=[512, 512, 512])``
+    :param stats_window_size: Episodes averaged for the rollout logs
+    :param tensorboard_log: Tensorboard log folder
+    :param verbose: 0 none, 1 training information, 2 debug
+    :param seed: Seed of the pseudo random generators
+    :param device: Torch device
+    :param _init_setup_model: Whether to build the networks at creation
+    """
+
+    policy_aliases: ClassVar[dict[str, type[BasePolicy]]] = {"MlpPolicy": ComparingPolicy}
+    policy: ComparingPolicy
+
+    def __init__(
+        self,
+        policy: Union[str, type[ComparingPolicy]],
+        env: Union[GymEnv, str],
+        value_input: str = "state",
+        symmetric: bool = False,
+        margin: float = 0.0,
+        actor_loss: str = "logit",
+        embedding: str = "fingerprint",
+        embedding_kwargs: Optional[dict[str, Any]] = None,
+        learning_rate: Union[float, Schedule] = 1e-4,
+        critic_learning_rate: Union[float, Schedule] = 1e-3,
+        buffer_size: int = 200_000,
+        batch_size: int = 32,
+        critic_steps: int = 10,
+        actor_steps: int = 10,
+        gamma: float = 0.99,
+        noise_std: float = 0.2,
+        epsilon: float = 0.1,
+        random_policy_prob: float = 0.1,
+        n_actors: int = 1,
+        replay_sampling: str = "uniform",
+        recency_exponent: float = 1.1,
+        policy_kwargs: Optional[dict[str, Any]] = None,
+        stats_window_size: int = 100,
+        tensorboard_log: Optional[str] = None,
+        verbose: int = 0,
+        seed: Optional[int] = None,
+        device: Union[th.device, str] = "auto",
+        _init_setup_model: bool = True,
+    ) -> None:
+        if value_input not in COMPARING_VALUE_INPUTS:
+            raise ValueError(f"value_input must be one of {COMPARING_VALUE_INPUTS}, got {value_input!r}")
+        if margin < 0:
+            raise ValueError(f"margin must be >= 0, got {margin!r}")
+        if actor_loss not in ACTOR_LOSSES:
+            raise ValueError(f"actor_loss must be one of {ACTOR_LOSSES}, got {actor_loss!r}")
+        if batch_size < 2:
+            raise ValueError(f"batch_size must be >= 2 (a critic batch is split into pairs), got {batch_size!r}")
+        self.symmetric = symmetric
+        self.margin = margin
+        self.actor_loss = actor_loss
+        super().__init__(
+            policy,
+            env,
+            value_input=value_input,
+            embedding=embedding,
+            embedding_kwargs=embedding_kwargs,
+            learning_rate=learning_rate,
+            critic_learning_rate=critic_learning_rate,
+            buffer_size=buffer_size,
+            batch_size=batch_size,
+            critic_steps=critic_steps,
+            actor_steps=actor_steps,
+            gamma=gamma,
+            noise_std=noise_std,
+            epsilon=epsilon,
+            random_policy_prob=random_policy_prob,
+            n_actors=n_actors,
+            replay_sampling=replay_sampling,
+            recency_exponent=recency_exponent,
+            policy_kwargs=policy_kwargs,
+            stats_window_size=stats_window_size,
+            tensorboard_log=tensorboard_log,
+            verbose=verbose,
+            seed=seed,
+            device=device,
+            _init_setup_model=_init_setup_model,
+        )
+
+    def _policy_options(self) -> dict[str, Any]:
+        return {**super()._policy_options(), "symmetric": self.symmetric}
+
+    def _critic_loss(self) -> th.Tensor:
+        """:return: Binary cross-entropy of the critic on ``batch_size // 2`` pairs of replay rows"""
+        critic: PairCritic = self.policy.critic
+        batch = self.replay_buffer.sample(self.batch_size)
+        embeddings = critic.embedding(batch.policy_params)[batch.policy_index]
+        half = self.batch_size // 2
+        first, second = slice(0, half), slice(half, 2 * half)
+        returns = batch.data["target"]
+        inputs = {}
+        if self.value_input == "state":
+            inputs = dict(obs_1=batch.data["obs"][first], obs_2=batch.data["obs"][second])
+        logits = critic(embeddings[first], embeddings[second], **inputs)
+        return F.binary_cross_entropy_with_logits(logits, comparison_targets(returns[first], returns[second], self.margin))
+
+    def _actor_logits(self) -> th.Tensor:
+        """
+        :return: Logits that each actor beats replay policies, each on the replay policy's own state,
+            ``(n_actors, batch_size)``; differentiable in the actors' parameters
+        """
+        critic: PairCritic = self.policy.critic
+        batch = self.replay_buffer.sample(self.batch_size)
+        with th.no_grad():
+            others = critic.embedding(batch.policy_params)[batch.policy_index]
+        actors = critic.embedding(self.policy.actor_params())
+        n_rows = len(others)
+        inputs = {}
+        if self.value_input == "state":
+            obs = batch.data["obs"].repeat(self.n_actors, 1)
+            inputs = dict(obs_1=obs, obs_2=obs)
+        logits = critic(actors.repeat_interleave(n_rows, dim=0), others.repeat(self.n_actors, 1), **inputs)
+        return logits.reshape(self.n_actors, n_rows)
+
+    def train(self) -> None:
+        self.policy.set_training_mode(True)
+        self._update_learning_rates()
+        critic_losses, actor_losses = [], []
+        for _ in range(self.critic_steps):
+            critic_loss = self._critic_loss()
+            self._critic_gradient_step(critic_loss)
+            critic_losses.append(critic_loss.item())
+        for _ in range(self.actor_steps):
+            logits = self._actor_logits()
+            # Summed over actors: each actor's gradient is that of its own mean loss
+            per_actor = -logits if self.actor_loss == "logit" else F.softplus(-logits)
+            actor_loss = per_actor.mean(dim=1).sum()
+            self._actor_gradient_step(actor_loss)
+            actor_losses.append(actor_loss.item() / self.n_actors)
+        self._n_updates += 1
+        self.logger.record("train/n_updates", self._n_updates, exclude="tensorboard")
+        if critic_losses:
+            self.logger.record("train/critic_loss", float(np.mean(critic_losses)))
+        if actor_losses:
+            self.logger.record("train/actor_loss", float(np.mean(actor_losses)))
+
+    def learn(
+        self: SelfComparingPCAC,
+        total_timesteps: int,
+        callback: MaybeCallback = None,
+        log_interval: Optional[int] = 4,
+        tb_log_name: str = "ComparingPCAC",
+        reset_num_timesteps: bool = True,
+        progress_bar: bool = False,
+    ) -> SelfComparingPCAC:
+        return super().learn(
+            total_timesteps=total_timesteps,
+            callback=callback,
+            log_interval=log_interval,
+            tb_log_name=tb_log_name,
+            reset_num_timesteps=reset_num_timesteps,
+            progress_bar=progress_bar,
+        )

@@ -1,0 +1,3 @@
+from sb3_pcvf.nstep.nstep import NStepPCAC
+
+__all__ = ["NStepPCAC"]

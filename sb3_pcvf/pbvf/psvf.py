@@ -1,0 +1,247 @@
+"""Parameter-Based State and Action Value Functions (Faccio et al. 2021; thesis 2.8.1)."""
+
+from typing import Any, Optional, TypeVar, Union
+
+import torch as th
+from stable_baselines3.common.type_aliases import GymEnv, MaybeCallback, Schedule
+
+from sb3_pcvf.pbvf.bootstrapped import BootstrappedPCAC
+from sb3_pcvf.pbvf.policies import BootstrappedPolicy
+
+SelfPSVF = TypeVar("SelfPSVF", bound="PSVF")
+SelfPAVF = TypeVar("SelfPAVF", bound="PAVF")
+
+
+class PSVF(BootstrappedPCAC):
+    """
+    Parameter-Based State Value Function (Faccio et al. 2021, "Parameter-Based Value Functions").
+
+    The critic ``V(s, theta)`` learns from every transition of every exploration episode by one-step
+    temporal differences, ``y = r + gamma * (1 - terminal) * V(s', theta)`` (a time limit is
+    bootstrapped through); the actor ascends ``V(s, theta)`` on states from the buffer. Exploration is
+    plain parameter noise and the policy is embedded by its flat parameter vector, as in the paper;
+    ``epsilon``, ``random_policy_prob`` and the other embeddings are the thesis's additions.
+
+    Defaults: thesis Table 1, PSVF on Pendulum (critic ``[512, 512, 512]``, actor ``[64]``); no target
+    network, as in the thesis's implementation (``tau=1``).
+
+    :param policy: The policy model (``"MlpPolicy"``)
+    :param env: The environment (``Box`` observations and actions)
+    :param embedding: Policy embedding: ``"flat"``, ``"linear"``, ``"fingerprint"``, ``"random_probes"`` or ``"neuron"``
+    :param embedding_kwargs: Options of the embedding
+    :param learning_rate: Actor learning rate (float or schedule)
+    :param critic_learning_rate: Critic learning rate, embedding included (float or schedule)
+    :param buffer_size: Maximum number of replay rows (transitions)
+    :param batch_size: Minibatch size
+    :param critic_steps: Critic gradient steps per finished exploration episode
+    :param actor_steps: Actor gradient steps per finished exploration episode
+    :param gamma: Discount factor
+    :param tau: Polyak coefficient of a target critic, applied after every critic gradient step; 1: no target critic
+    :param noise_std: Standard deviation of the parameter noise
+    :param epsilon: Probability of exploring with the unperturbed actor
+    :param random_policy_prob: Probability of exploring with a freshly initialised network
+    :param n_actors: Number of actors sharing the critic
+    :param replay_sampling: ``"uniform"`` or ``"recency"`` (policies weighted by ``(1 / age) ** recency_exponent``)
+    :param recency_exponent: Exponent of recency-weighted sampling
+    :param policy_kwargs: Extra arguments of the policy, e.g. ``net_arch=dict(pi=[64], vf=[512, 512, 512])``
+    :param stats_window_size: Episodes averaged for the rollout logs
+    :param tensorboard_log: Tensorboard log folder
+    :param verbose: 0 none, 1 training information, 2 debug
+    :param seed: Seed of the pseudo random generators
+    :param device: Torch device
+    :param _init_setup_model: Whether to build the networks at creation
+    """
+
+    def __init__(
+        self,
+        policy: Union[str, type[BootstrappedPolicy]],
+        env: Union[GymEnv, str],
+        embedding: str = "flat",
+        embedding_kwargs: Optional[dict[str, Any]] = None,
+        learning_rate: Union[float, Schedule] = 1e-2,
+        critic_learning_rate: Union[float, Schedule] = 1e-4,
+        buffer_size: int = 2_000_000,
+        batch_size: int = 32,
+        critic_steps: int = 10,
+        actor_steps: int = 10,
+        gamma: float = 0.99,
+        tau: float = 1.0,
+        noise_std: float = 0.2,
+        epsilon: float = 0.0,
+        random_policy_prob: float = 0.0,
+        n_actors: int = 1,
+        replay_sampling: str = "uniform",
+        recency_exponent: float = 1.1,
+        policy_kwargs: Optional[dict[str, Any]] = None,
+        stats_window_size: int = 100,
+        tensorboard_log: Optional[str] = None,
+        verbose: int = 0,
+        seed: Optional[int] = None,
+        device: Union[th.device, str] = "auto",
+        _init_setup_model: bool = True,
+    ) -> None:
+        super().__init__(
+            policy,
+            env,
+            value_input="state",
+            tau=tau,
+            embedding=embedding,
+            embedding_kwargs=embedding_kwargs,
+            learning_rate=learning_rate,
+            critic_learning_rate=critic_learning_rate,
+            buffer_size=buffer_size,
+            batch_size=batch_size,
+            critic_steps=critic_steps,
+            actor_steps=actor_steps,
+            gamma=gamma,
+            noise_std=noise_std,
+            epsilon=epsilon,
+            random_policy_prob=random_policy_prob,
+            n_actors=n_actors,
+            replay_sampling=replay_sampling,
+            recency_exponent=recency_exponent,
+            policy_kwargs=policy_kwargs,
+            stats_window_size=stats_window_size,
+            tensorboard_log=tensorboard_log,
+            verbose=verbose,
+            seed=seed,
+            device=device,
+            _init_setup_model=_init_setup_model,
+        )
+
+    def learn(
+        self: SelfPSVF,
+        total_timesteps: int,
+        callback: MaybeCallback = None,
+        log_interval: Optional[int] = 4,
+        tb_log_name: str = "PSVF",
+        reset_num_timesteps: bool = True,
+        progress_bar: bool = False,
+    ) -> SelfPSVF:
+        return super().learn(
+            total_timesteps=total_timesteps,
+            callback=callback,
+            log_interval=log_interval,
+            tb_log_name=tb_log_name,
+            reset_num_timesteps=reset_num_timesteps,
+            progress_bar=progress_bar,
+        )
+
+
+class PAVF(BootstrappedPCAC):
+    """
+    Parameter-Based Action Value Function (Faccio et al. 2021, "Parameter-Based Value Functions").
+
+    The critic ``Q(s, a, theta)`` learns from every transition of every exploration episode by one-step
+    temporal differences, ``y = r + gamma * (1 - terminal) * Q(s', pi_theta(s'), theta)``, where
+    ``pi_theta(s')`` is the action of the stored exploration policy ``theta`` (a time limit is
+    bootstrapped through); the actor ascends ``Q(s, pi(s), phi(pi))`` on states from the buffer. Exploration is
+    plain parameter noise and the policy is embedded by its flat parameter vector, as in the paper;
+    ``epsilon``, ``random_policy_prob`` and the other embeddings are the thesis's additions.
+
+    Defaults: Table 1 of the thesis has no PAVF column; these are the settings of the thesis's published
+    Pendulum PAVF experiment (``experiments/pen_pavf/config.ini`` of its code base): noise 0.4, actor and
+    critic learning rates 1e-4, buffer 2M, batch 32, 10 critic and 10 actor steps, ``gamma=0.99``, critic
+    ``[512, 512, 512]``, actor ``[64]``; no target network (``tau=1``).
+
+    :param policy: The policy model (``"MlpPolicy"``)
+    :param env: The environment (``Box`` observations and actions)
+    :param embedding: Policy embedding: ``"flat"``, ``"linear"``, ``"fingerprint"``, ``"random_probes"`` or ``"neuron"``
+    :param embedding_kwargs: Options of the embedding
+    :param learning_rate: Actor learning rate (float or schedule)
+    :param critic_learning_rate: Critic learning rate, embedding included (float or schedule)
+    :param buffer_size: Maximum number of replay rows (transitions)
+    :param batch_size: Minibatch size
+    :param critic_steps: Critic gradient steps per finished exploration episode
+    :param actor_steps: Actor gradient steps per finished exploration episode
+    :param gamma: Discount factor
+    :param tau: Polyak coefficient of a target critic, applied after every critic gradient step; 1: no target critic
+    :param noise_std: Standard deviation of the parameter noise
+    :param epsilon: Probability of exploring with the unperturbed actor
+    :param random_policy_prob: Probability of exploring with a freshly initialised network
+    :param n_actors: Number of actors sharing the critic
+    :param replay_sampling: ``"uniform"`` or ``"recency"`` (policies weighted by ``(1 / age) ** recency_exponent``)
+    :param recency_exponent: Exponent of recency-weighted sampling
+    :param policy_kwargs: Extra arguments of the policy, e.g. ``net_arch=dict(pi=[64], vf=[512, 512, 512])``
+    :param stats_window_size: Episodes averaged for the rollout logs
+    :param tensorboard_log: Tensorboard log folder
+    :param verbose: 0 none, 1 training information, 2 debug
+    :param seed: Seed of the pseudo random generators
+    :param device: Torch device
+    :param _init_setup_model: Whether to build the networks at creation
+    """
+
+    def __init__(
+        self,
+        policy: Union[str, type[BootstrappedPolicy]],
+        env: Union[GymEnv, str],
+        embedding: str = "flat",
+        embedding_kwargs: Optional[dict[str, Any]] = None,
+        learning_rate: Union[float, Schedule] = 1e-4,
+        critic_learning_rate: Union[float, Schedule] = 1e-4,
+        buffer_size: int = 2_000_000,
+        batch_size: int = 32,
+        critic_steps: int = 10,
+        actor_steps: int = 10,
+        gamma: float = 0.99,
+        tau: float = 1.0,
+        noise_std: float = 0.4,
+        epsilon: float = 0.0,
+        random_policy_prob: float = 0.0,
+        n_actors: int = 1,
+        replay_sampling: str = "uniform",
+        recency_exponent: float = 1.1,
+        policy_kwargs: Optional[dict[str, Any]] = None,
+        stats_window_size: int = 100,
+        tensorboard_log: Optional[str] = None,
+        verbose: int = 0,
+        seed: Optional[int] = None,
+        device: Union[th.device, str] = "auto",
+        _init_setup_model: bool = True,
+    ) -> None:
+        super().__init__(
+            policy,
+            env,
+            value_input="state_action",
+            tau=tau,
+            embedding=embedding,
+            embedding_kwargs=embedding_kwargs,
+            learning_rate=learning_rate,
+            critic_learning_rate=critic_learning_rate,
+            buffer_size=buffer_size,
+            batch_size=batch_size,
+            critic_steps=critic_steps,
+            actor_steps=actor_steps,
+            gamma=gamma,
+            noise_std=noise_std,
+            epsilon=epsilon,
+            random_policy_prob=random_policy_prob,
+            n_actors=n_actors,
+            replay_sampling=replay_sampling,
+            recency_exponent=recency_exponent,
+            policy_kwargs=policy_kwargs,
+            stats_window_size=stats_window_size,
+            tensorboard_log=tensorboard_log,
+            verbose=verbose,
+            seed=seed,
+            device=device,
+            _init_setup_model=_init_setup_model,
+        )
+
+    def learn(
+        self: SelfPAVF,
+        total_timesteps: int,
+        callback: MaybeCallback = None,
+        log_interval: Optional[int] = 4,
+        tb_log_name: str = "PAVF",
+        reset_num_timesteps: bool = True,
+        progress_bar: bool = False,
+    ) -> SelfPAVF:
+        return super().learn(
+            total_timesteps=total_timesteps,
+            callback=callback,
+            log_interval=log_interval,
+            tb_log_name=tb_log_name,
+            reset_num_timesteps=reset_num_timesteps,
+            progress_bar=progress_bar,
+        )
