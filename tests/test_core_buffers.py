@@ -95,9 +95,9 @@ def test_nbytes_counts_rows_and_bank():
     buffer = PolicyReplayBuffer(100, FIELDS, N_PARAMS)
     assert buffer.nbytes == 0
     buffer.add(*episode(0.0, 10))
-    row_bytes = 100 * (2 * 4 + 4 + 8 + 8)
+    row_bytes = 100 * (2 * 4 + 4 + 8)
     assert buffer.nbytes == row_bytes + buffer.bank.nbytes
-    assert buffer.bank.nbytes == buffer.bank.capacity * (N_PARAMS * 4 + 8)
+    assert buffer.bank.nbytes == buffer.bank.capacity * (N_PARAMS * 4 + 8 + 8)
 
 
 def test_pickle_round_trip_keeps_bank_and_continues():

@@ -19,6 +19,7 @@ from stable_baselines3.common.utils import FloatSchedule, safe_mean, update_lear
 from stable_baselines3.common.vec_env import VecEnv
 
 from sb3_pcvf.common.buffers import FieldSpec, PolicyReplayBuffer
+from sb3_pcvf.common.cpu import configure_cpu_for_training
 from sb3_pcvf.common.exploration import ParameterExplorer, check_exploration_options
 from sb3_pcvf.common.policies import FlatActor, PCVFPolicy
 
@@ -69,6 +70,10 @@ class BasePCVF(BaseAlgorithm):
     (``critic_steps`` and ``actor_steps`` gradient steps), then the env gets a new exploration policy.
 
     Subclasses define ``_buffer_fields``, ``_store_rollout`` and ``train``.
+
+    ``learn`` applies two process-wide settings that each halve the time of a critic step on CPU:
+    denormal floats are flushed to zero and glibc's malloc keeps freed memory
+    (:func:`~sb3_pcvf.common.cpu.configure_cpu_for_training`).
 
     With several actors, ``predict`` uses the active actor: by default the one whose last
     ``actor_window`` exploration rollouts earned the highest mean return; ``select_actor`` pins one and
@@ -339,8 +344,7 @@ class BasePCVF(BaseAlgorithm):
         )
         if env_reset or self._env_rollouts is None:
             self._env_rollouts = [self._new_env_rollout() for _ in range(self.n_envs)]
-        # Denormal floats slow the critic down by 2x after some training
-        th.set_flush_denormal(True)
+        configure_cpu_for_training()
         return total_timesteps, callback
 
     def _new_env_rollout(self) -> _EnvRollout:

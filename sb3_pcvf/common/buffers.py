@@ -55,11 +55,8 @@ class PolicyReplayBuffer:
         self.bank = PolicyBank(n_params)
         self.data: dict[str, np.ndarray] = {}
         self.policy_ids = np.empty(0, dtype=np.int64)
-        # Insertion counter of every row's policy, to know the age of a policy
-        self.policy_birth = np.empty(0, dtype=np.int64)
         self.pos = 0
         self.full = False
-        self.n_added_policies = 0
         self._recency_cdf: Optional[np.ndarray] = None
 
     def size(self) -> int:
@@ -75,7 +72,7 @@ class PolicyReplayBuffer:
     def nbytes(self) -> int:
         """Bytes held by the rows and the policy bank."""
         rows = sum(array.nbytes for array in self.data.values())
-        return rows + self.policy_ids.nbytes + self.policy_birth.nbytes + self.bank.nbytes
+        return rows + self.policy_ids.nbytes + self.bank.nbytes
 
     def _allocate(self) -> None:
         if len(self.policy_ids) == self.buffer_size:
@@ -86,10 +83,9 @@ class PolicyReplayBuffer:
             if name in self.data:
                 array[:held] = self.data[name]
             self.data[name] = array
-        for attribute in ("policy_ids", "policy_birth"):
-            array = np.empty(self.buffer_size, dtype=np.int64)
-            array[:held] = getattr(self, attribute)[:held]
-            setattr(self, attribute, array)
+        policy_ids = np.empty(self.buffer_size, dtype=np.int64)
+        policy_ids[:held] = self.policy_ids
+        self.policy_ids = policy_ids
 
     def add(self, policy_params: np.ndarray, rows: dict[str, np.ndarray]) -> int:
         """
@@ -115,8 +111,6 @@ class PolicyReplayBuffer:
         for name, values in rows.items():
             self.data[name][positions] = values[skip:]
         self.policy_ids[positions] = policy_id
-        self.policy_birth[positions] = self.n_added_policies
-        self.n_added_policies += 1
         self._recency_cdf = None
         self.full = self.full or self.pos + n_rows >= self.buffer_size
         self.pos = (self.pos + n_rows) % self.buffer_size
@@ -134,8 +128,9 @@ class PolicyReplayBuffer:
             return np.random.randint(0, size, size=batch_size)
         if self._recency_cdf is None:
             # A policy of age a (1 = newest) has weight (1 / a)^k, shared evenly by its rows
-            births, inverse, counts = np.unique(self.policy_birth[:size], return_inverse=True, return_counts=True)
-            policy_weight = (1.0 / (self.n_added_policies - births)) ** self.recency_exponent
+            row_births = self.bank.births[self.policy_ids[:size]]
+            births, inverse, counts = np.unique(row_births, return_inverse=True, return_counts=True)
+            policy_weight = (1.0 / (self.bank.n_added - births)) ** self.recency_exponent
             cdf = np.cumsum((policy_weight / counts)[inverse])
             self._recency_cdf = cdf / cdf[-1]
         indices = np.searchsorted(self._recency_cdf, np.random.random_sample(batch_size), side="right")
@@ -174,6 +169,5 @@ class PolicyReplayBuffer:
         size = self.size()
         state["data"] = {name: array[:size].copy() for name, array in self.data.items()}
         state["policy_ids"] = self.policy_ids[:size].copy()
-        state["policy_birth"] = self.policy_birth[:size].copy()
         state["_recency_cdf"] = None
         return state

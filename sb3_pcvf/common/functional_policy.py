@@ -69,15 +69,33 @@ class FunctionalPolicy:
         :param obs: Observations
         :return: Actions in [-1, 1]
         """
-        is_tensor = isinstance(params, th.Tensor)
+        if isinstance(params, th.Tensor):
+            return self._forward_torch(params, obs)  # type: ignore[arg-type]
         hidden = obs
         for index in range(self.n_layers):
-            weight, bias = self.layer_params(params, index)
-            # (N, in) @ (in, out), (N, in) @ (B, in, out) and (B, N, in) @ (B, in, out) all broadcast
+            weight, bias = self.layer_params(params, index)  # type: ignore[arg-type]
             hidden = hidden @ weight.swapaxes(-1, -2) + bias[..., None, :]
             if index < self.n_layers - 1:
-                hidden = hidden.clip(min=0)
-        return th.tanh(hidden) if is_tensor else np.tanh(hidden)
+                hidden = np.maximum(hidden, 0)
+        return np.tanh(hidden)
+
+    def _forward_torch(self, params: th.Tensor, obs: th.Tensor) -> th.Tensor:
+        # Features-first layout (..., features, N) lets every layer be one fused addmm / baddbmm:
+        # about 4x faster forward and backward than broadcasting (..., N, features) matmuls on CPU.
+        hidden = obs.transpose(-1, -2)
+        for index in range(self.n_layers):
+            weight, bias = self.layer_params(params, index)
+            if params.ndim == 1:
+                hidden = th.addmm(bias[:, None], weight, hidden)
+            elif hidden.ndim == 2:
+                # Shared inputs: the B policies' first layers stacked into one matrix product
+                n_policies, n_out, n_in = weight.shape
+                hidden = th.addmm(bias.reshape(-1, 1), weight.reshape(-1, n_in), hidden).view(n_policies, n_out, -1)
+            else:
+                hidden = th.baddbmm(bias[..., None], weight, hidden)
+            if index < self.n_layers - 1:
+                hidden = th.relu(hidden)
+        return th.tanh(hidden).transpose(-1, -2)
 
     def make_module(self) -> nn.Sequential:
         """

@@ -13,6 +13,7 @@ class PolicyBank:
     whatever the episode lengths.
 
     Storage is one contiguous float32 array grown by ``growth`` when full; ids are slot indices.
+    ``births`` numbers policies in insertion order (for recency-weighted sampling).
 
     :param n_params: Length of a parameter vector
     :param initial_capacity: Number of slots allocated on the first insertion
@@ -27,6 +28,8 @@ class PolicyBank:
         self.growth = growth
         self.params = np.empty((0, n_params), dtype=np.float32)
         self.ref_counts = np.zeros(0, dtype=np.int64)
+        self.births = np.zeros(0, dtype=np.int64)
+        self.n_added = 0
         self._free_slots: list[int] = []
 
     @property
@@ -41,8 +44,8 @@ class PolicyBank:
 
     @property
     def nbytes(self) -> int:
-        """Bytes of the parameter storage and the reference counts."""
-        return self.params.nbytes + self.ref_counts.nbytes
+        """Bytes of the parameter storage, reference counts and birth numbers."""
+        return self.params.nbytes + self.ref_counts.nbytes + self.births.nbytes
 
     def _grow(self) -> None:
         old_capacity = self.capacity
@@ -50,7 +53,9 @@ class PolicyBank:
         params = np.empty((new_capacity, self.n_params), dtype=np.float32)
         params[:old_capacity] = self.params
         self.params = params
-        self.ref_counts = np.concatenate([self.ref_counts, np.zeros(new_capacity - old_capacity, dtype=np.int64)])
+        extra = np.zeros(new_capacity - old_capacity, dtype=np.int64)
+        self.ref_counts = np.concatenate([self.ref_counts, extra])
+        self.births = np.concatenate([self.births, extra])
         # pop() takes from the end: hand out low slots first
         self._free_slots.extend(range(new_capacity - 1, old_capacity - 1, -1))
 
@@ -69,6 +74,8 @@ class PolicyBank:
         policy_id = self._free_slots.pop()
         self.params[policy_id] = params
         self.ref_counts[policy_id] = n_refs
+        self.births[policy_id] = self.n_added
+        self.n_added += 1
         return policy_id
 
     def release(self, policy_ids: np.ndarray) -> None:
@@ -101,5 +108,6 @@ class PolicyBank:
         end = int(used[-1]) + 1 if len(used) else 0
         state["params"] = self.params[:end].copy()
         state["ref_counts"] = self.ref_counts[:end].copy()
+        state["births"] = self.births[:end].copy()
         state["_free_slots"] = [slot for slot in self._free_slots if slot < end]
         return state

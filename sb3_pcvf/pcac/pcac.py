@@ -159,25 +159,34 @@ class PCAC(BasePCVF):
     def train(self) -> None:
         self.policy.set_training_mode(True)
         self._update_learning_rates()
+        self._train_critic()
+        self._train_actor()
+        self._n_updates += 1
+        self.logger.record("train/n_updates", self._n_updates, exclude="tensorboard")
+
+    def _train_critic(self) -> None:
+        """``critic_steps`` regression steps of the critic (embedding included) on Monte Carlo returns."""
         critic = self.policy.critic
-        critic_losses, actor_losses = [], []
+        losses = []
         for _ in range(self.critic_steps):
             batch = self.replay_buffer.sample(self.batch_size)
             embeddings = critic.embedding(batch.policy_params)[batch.policy_index]
             values = critic(embeddings, **self._critic_inputs(batch.data))
-            critic_loss = F.mse_loss(values, batch.data["target"])
-            self._critic_gradient_step(critic_loss)
-            critic_losses.append(critic_loss.item())
+            loss = F.mse_loss(values, batch.data["target"])
+            self._critic_gradient_step(loss)
+            losses.append(loss.item())
+        if losses:
+            self.logger.record("train/critic_loss", float(np.mean(losses)))
+
+    def _train_actor(self) -> None:
+        """``actor_steps`` steps of every actor up the critic's value of its own embedding."""
+        losses = []
         for _ in range(self.actor_steps):
-            actor_loss = -self._actor_values().mean(dim=1).sum()
-            self._actor_gradient_step(actor_loss)
-            actor_losses.append(actor_loss.item() / self.n_actors)
-        self._n_updates += 1
-        self.logger.record("train/n_updates", self._n_updates, exclude="tensorboard")
-        if critic_losses:
-            self.logger.record("train/critic_loss", float(np.mean(critic_losses)))
-        if actor_losses:
-            self.logger.record("train/actor_loss", float(np.mean(actor_losses)))
+            loss = -self._actor_values().mean(dim=1).sum()
+            self._actor_gradient_step(loss)
+            losses.append(loss.item() / self.n_actors)
+        if losses:
+            self.logger.record("train/actor_loss", float(np.mean(losses)))
 
     def _actor_values(self) -> th.Tensor:
         """
