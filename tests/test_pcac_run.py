@@ -128,3 +128,15 @@ def test_several_actors_share_the_critic():
     assert model.actor is model.actors[int(np.argmax([mean for mean, _ in results]))]
     model.select_actor(1)
     assert model.actor is model.actors[1]
+
+
+@pytest.mark.parametrize("value_input", ["state", "start_state"])
+def test_normalized_targets_follow_stored_returns(value_input):
+    model = PCAC("MlpPolicy", "Pendulum-v1", value_input=value_input, normalize_targets=True, **TINY, seed=0)
+    model.learn(2000)
+    targets = model.replay_buffer.data["target"][: model.replay_buffer.size()]
+    # RunningMeanStd starts from a prior of weight 1e-4: negligible after 10 episodes
+    np.testing.assert_allclose(model.target_rms.mean, targets.mean(), rtol=1e-3)
+    np.testing.assert_allclose(model.target_rms.var, targets.var(), rtol=5e-2)
+    scaled = model._scaled_targets(model.replay_buffer.sample(256).data["target"]).numpy()
+    assert abs(scaled.mean()) < 0.5 and 0.5 < scaled.std() < 1.5

@@ -6,6 +6,7 @@ import numpy as np
 import torch as th
 import torch.nn.functional as F
 from stable_baselines3.common.policies import BasePolicy
+from stable_baselines3.common.running_mean_std import RunningMeanStd
 from stable_baselines3.common.type_aliases import GymEnv, MaybeCallback, Schedule
 
 from sb3_pcvf.common.base_class import BasePCVF, Rollout
@@ -57,6 +58,9 @@ class PCAC(BasePCVF):
     :param epsilon: Probability of exploring with the unperturbed actor
     :param random_policy_prob: Probability of exploring with a freshly initialised network
     :param n_actors: Number of actors sharing the critic
+    :param normalize_targets: Standardise the Monte Carlo targets with running statistics of all
+        targets stored so far (SB3's ``RunningMeanStd``): the critic predicts standardised returns; the
+        actor's objective only changes by a positive scale
     :param replay_sampling: ``"uniform"`` or ``"recency"`` (policies weighted by ``(1 / age) ** recency_exponent``)
     :param recency_exponent: Exponent of recency-weighted sampling
     :param policy_kwargs: Extra arguments of the policy, e.g. ``net_arch=dict(pi=[64], vf=[512, 512, 512])``
@@ -88,6 +92,7 @@ class PCAC(BasePCVF):
         epsilon: float = 0.0,
         random_policy_prob: float = 0.0,
         n_actors: int = 1,
+        normalize_targets: bool = False,
         replay_sampling: str = "uniform",
         recency_exponent: float = 1.1,
         policy_kwargs: Optional[dict[str, Any]] = None,
@@ -104,6 +109,8 @@ class PCAC(BasePCVF):
         self.value_input = value_input
         self.embedding = embedding
         self.embedding_kwargs = embedding_kwargs
+        self.normalize_targets = normalize_targets
+        self.target_rms = RunningMeanStd()
         super().__init__(
             policy,
             env,
@@ -146,7 +153,11 @@ class PCAC(BasePCVF):
     def _store_rollout(self, rollout: Rollout) -> None:
         returns = discounted_returns_to_go(rollout.rewards, self.gamma)
         if self.value_input == "start_state":
-            rows = {"target": returns[:1]}
+            returns = returns[:1]
+        if self.normalize_targets:
+            self.target_rms.update(returns)
+        if self.value_input == "start_state":
+            rows = {"target": returns}
         else:
             rows = {"obs": rollout.obs, "target": returns}
             if self.value_input == "state_action":
@@ -172,11 +183,20 @@ class PCAC(BasePCVF):
             batch = self.replay_buffer.sample(self.batch_size)
             embeddings = critic.embedding(batch.policy_params)[batch.policy_index]
             values = critic(embeddings, **self._critic_inputs(batch.data))
-            loss = F.mse_loss(values, batch.data["target"])
+            loss = F.mse_loss(values, self._scaled_targets(batch.data["target"]))
             self._critic_gradient_step(loss)
             losses.append(loss.item())
         if losses:
             self.logger.record("train/critic_loss", float(np.mean(losses)))
+
+    def _scaled_targets(self, targets: th.Tensor) -> th.Tensor:
+        """
+        :param targets: Monte Carlo returns
+        :return: The critic's regression targets (standardised if ``normalize_targets``)
+        """
+        if not self.normalize_targets:
+            return targets
+        return (targets - float(self.target_rms.mean)) / float(np.sqrt(self.target_rms.var + 1e-8))
 
     def _train_actor(self) -> None:
         """``actor_steps`` steps of every actor up the critic's value of its own embedding."""
