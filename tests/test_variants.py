@@ -38,7 +38,7 @@ def make_model(name: str, env, **kwargs):
 
 def rows_per_rollout(model, length: int) -> int:
     """Replay rows a finished rollout (episode or N-step segment) of ``length`` steps adds."""
-    if isinstance(model, (NStepPCAC, PSSVF)) or getattr(model, "value_input", None) == "start_state":
+    if isinstance(model, NStepPCAC) or model.value_input == "start_state":
         return 1
     return length
 

@@ -169,19 +169,25 @@ class ComparingPCAC(PCAC):
     def _policy_options(self) -> dict[str, Any]:
         return {**super()._policy_options(), "symmetric": self.symmetric}
 
-    def _critic_loss(self) -> th.Tensor:
-        """:return: Binary cross-entropy of the critic on ``batch_size // 2`` pairs of replay rows"""
+    def _train_critic(self) -> None:
+        """``critic_steps`` binary cross-entropy steps of the pair critic on pairs of replay rows."""
         critic: PairCritic = self.policy.critic
-        batch = self.replay_buffer.sample(self.batch_size)
-        embeddings = critic.embedding(batch.policy_params)[batch.policy_index]
         half = self.batch_size // 2
         first, second = slice(0, half), slice(half, 2 * half)
-        returns = batch.data["target"]
-        inputs = {}
-        if self.value_input == "state":
-            inputs = dict(obs_1=batch.data["obs"][first], obs_2=batch.data["obs"][second])
-        logits = critic(embeddings[first], embeddings[second], **inputs)
-        return F.binary_cross_entropy_with_logits(logits, comparison_targets(returns[first], returns[second], self.margin))
+        losses = []
+        for _ in range(self.critic_steps):
+            batch = self.replay_buffer.sample(self.batch_size)
+            embeddings = critic.embedding(batch.policy_params)[batch.policy_index]
+            inputs = {}
+            if self.value_input == "state":
+                inputs = dict(obs_1=batch.data["obs"][first], obs_2=batch.data["obs"][second])
+            logits = critic(embeddings[first], embeddings[second], **inputs)
+            returns = batch.data["target"]
+            loss = F.binary_cross_entropy_with_logits(logits, comparison_targets(returns[first], returns[second], self.margin))
+            self._critic_gradient_step(loss)
+            losses.append(loss.item())
+        if losses:
+            self.logger.record("train/critic_loss", float(np.mean(losses)))
 
     def _actor_logits(self) -> th.Tensor:
         """
@@ -201,27 +207,18 @@ class ComparingPCAC(PCAC):
         logits = critic(actors.repeat_interleave(n_rows, dim=0), others.repeat(self.n_actors, 1), **inputs)
         return logits.reshape(self.n_actors, n_rows)
 
-    def train(self) -> None:
-        self.policy.set_training_mode(True)
-        self._update_learning_rates()
-        critic_losses, actor_losses = [], []
-        for _ in range(self.critic_steps):
-            critic_loss = self._critic_loss()
-            self._critic_gradient_step(critic_loss)
-            critic_losses.append(critic_loss.item())
+    def _train_actor(self) -> None:
+        """``actor_steps`` steps of every actor towards winning its comparisons with replay policies."""
+        losses = []
         for _ in range(self.actor_steps):
             logits = self._actor_logits()
-            # Summed over actors: each actor's gradient is that of its own mean loss
-            per_actor = -logits if self.actor_loss == "logit" else F.softplus(-logits)
-            actor_loss = per_actor.mean(dim=1).sum()
-            self._actor_gradient_step(actor_loss)
-            actor_losses.append(actor_loss.item() / self.n_actors)
-        self._n_updates += 1
-        self.logger.record("train/n_updates", self._n_updates, exclude="tensorboard")
-        if critic_losses:
-            self.logger.record("train/critic_loss", float(np.mean(critic_losses)))
-        if actor_losses:
-            self.logger.record("train/actor_loss", float(np.mean(actor_losses)))
+            per_pair = -logits if self.actor_loss == "logit" else F.softplus(-logits)
+            # Summed over actors: each actor gets the gradient of its own mean loss
+            loss = per_pair.mean(dim=1).sum()
+            self._actor_gradient_step(loss)
+            losses.append(loss.item() / self.n_actors)
+        if losses:
+            self.logger.record("train/actor_loss", float(np.mean(losses)))
 
     def learn(
         self: SelfComparingPCAC,

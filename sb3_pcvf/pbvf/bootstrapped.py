@@ -14,6 +14,8 @@ from sb3_pcvf.common.buffers import FieldSpec, PolicyBatch
 from sb3_pcvf.pbvf.policies import BootstrappedPolicy
 from sb3_pcvf.pcac import PCAC
 
+BOOTSTRAPPED_VALUE_INPUTS = ("state", "state_action")
+
 
 class BootstrappedPCAC(PCAC):
     """
@@ -29,7 +31,8 @@ class BootstrappedPCAC(PCAC):
     ``value_input="state_action"`` the bootstrap action is the stored policy's action at ``next_obs``.
 
     By default every transition is a row (one-step targets, PSVF / PAVF); subclasses may override
-    ``_store_rollout``. The actor update is the one of :class:`~sb3_pcvf.pcac.PCAC`.
+    ``_store_rollout``. The actor update is the one of :class:`~sb3_pcvf.pcac.PCAC` (ascent of
+    ``V(s, phi(pi_theta))`` or ``Q(s, pi_theta(s), phi(pi_theta))`` on states from the buffer).
 
     :param policy: The policy model
     :param env: The environment
@@ -50,6 +53,8 @@ class BootstrappedPCAC(PCAC):
         tau: float = 1.0,
         **kwargs: Any,
     ) -> None:
+        if value_input not in BOOTSTRAPPED_VALUE_INPUTS:
+            raise ValueError(f"value_input must be one of {BOOTSTRAPPED_VALUE_INPUTS}, got {value_input!r}")
         if not 0.0 < tau <= 1.0:
             raise ValueError(f"tau must be in (0, 1] (1: no target critic), got {tau!r}")
         self.tau = tau
@@ -112,29 +117,16 @@ class BootstrappedPCAC(PCAC):
         if self.policy.critic_target is not None:
             polyak_update(self.policy.critic.parameters(), self.policy.critic_target.parameters(), self.tau)
 
-    def _critic_loss(self) -> th.Tensor:
-        """:return: Mean squared error of the critic against the bootstrapped targets of a sampled batch"""
+    def _train_critic(self) -> None:
+        """``critic_steps`` regression steps of the critic (embedding included) on bootstrapped targets."""
         critic = self.policy.critic
-        batch = self.replay_buffer.sample(self.batch_size)
-        targets = self.td_targets(batch)
-        embeddings = critic.embedding(batch.policy_params)[batch.policy_index]
-        return F.mse_loss(critic(embeddings, **self._critic_inputs(batch.data)), targets)
-
-    def train(self) -> None:
-        self.policy.set_training_mode(True)
-        self._update_learning_rates()
-        critic_losses, actor_losses = [], []
+        losses = []
         for _ in range(self.critic_steps):
-            critic_loss = self._critic_loss()
-            self._critic_gradient_step(critic_loss)
-            critic_losses.append(critic_loss.item())
-        for _ in range(self.actor_steps):
-            actor_loss = -self._actor_values().mean(dim=1).sum()
-            self._actor_gradient_step(actor_loss)
-            actor_losses.append(actor_loss.item() / self.n_actors)
-        self._n_updates += 1
-        self.logger.record("train/n_updates", self._n_updates, exclude="tensorboard")
-        if critic_losses:
-            self.logger.record("train/critic_loss", float(np.mean(critic_losses)))
-        if actor_losses:
-            self.logger.record("train/actor_loss", float(np.mean(actor_losses)))
+            batch = self.replay_buffer.sample(self.batch_size)
+            targets = self.td_targets(batch)
+            embeddings = critic.embedding(batch.policy_params)[batch.policy_index]
+            loss = F.mse_loss(critic(embeddings, **self._critic_inputs(batch.data)), targets)
+            self._critic_gradient_step(loss)
+            losses.append(loss.item())
+        if losses:
+            self.logger.record("train/critic_loss", float(np.mean(losses)))
