@@ -155,9 +155,10 @@ def test_nstep_polyak_target_critic():
     for old, param, new in zip(old_target, critic.parameters(), target.parameters()):
         th.testing.assert_close(new, 0.5 * old + 0.5 * param)
     # Bootstrapped values come from the target critic
+    output_layer = [module for module in target.modules() if isinstance(module, th.nn.Linear)][-1]
     with th.no_grad():
-        target.mlp[-1].weight.zero_()
-        target.mlp[-1].bias.zero_()
+        output_layer.weight.zero_()
+        output_layer.bias.zero_()
     batch = model.replay_buffer.sample(8)
     th.testing.assert_close(model.td_targets(batch), batch.data["partial_return"])
     assert NStepPCAC("MlpPolicy", "Pendulum-v1", tau=1.0, **TINY, **PROBES).policy.critic_target is None

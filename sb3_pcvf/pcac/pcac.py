@@ -181,8 +181,8 @@ class PCAC(BasePCVF):
         losses = []
         for _ in range(self.critic_steps):
             batch = self.replay_buffer.sample(self.batch_size)
-            embeddings = critic.embedding(batch.policy_params)[batch.policy_index]
-            values = critic(embeddings, **self._critic_inputs(batch.data))
+            embeddings = critic.embedding(batch.policy_params)
+            values = critic(embeddings, embedding_index=batch.policy_index, **self._critic_inputs(batch.data))
             loss = F.mse_loss(values, self._scaled_targets(batch.data["target"]))
             self._critic_gradient_step(loss)
             losses.append(loss.item())
@@ -221,7 +221,8 @@ class PCAC(BasePCVF):
         inputs = {"obs": obs.repeat(self.n_actors, 1)}
         if self.value_input == "state_action":
             inputs["actions"] = self.functional_policy.forward(params, obs).reshape(self.n_actors * len(obs), -1)
-        values = self.policy.critic(embeddings.repeat_interleave(len(obs), dim=0), **inputs)
+        actor_index = th.arange(self.n_actors, device=self.device).repeat_interleave(len(obs))
+        values = self.policy.critic(embeddings, embedding_index=actor_index, **inputs)
         return values.reshape(self.n_actors, len(obs))
 
     def learn(
