@@ -178,6 +178,7 @@ class BasePCVF(BaseAlgorithm):
         self.pinned_actor: Optional[int] = None
         self._actor_returns = [deque(maxlen=self.actor_window) for _ in range(n_actors)]
         self._env_rollouts: Optional[list[_EnvRollout]] = None
+        self._rollout_layers: Optional[list[tuple[np.ndarray, np.ndarray]]] = None
         if _init_setup_model:
             self._setup_model()
 
@@ -298,6 +299,7 @@ class BasePCVF(BaseAlgorithm):
             "functional_policy",
             "explorer",
             "_env_rollouts",
+            "_rollout_layers",
             "_action_low",
             "_action_half_range",
         ]
@@ -344,6 +346,7 @@ class BasePCVF(BaseAlgorithm):
         )
         if env_reset or self._env_rollouts is None:
             self._env_rollouts = [self._new_env_rollout() for _ in range(self.n_envs)]
+            self._rollout_layers = None
         configure_cpu_for_training()
         return total_timesteps, callback
 
@@ -395,8 +398,11 @@ class BasePCVF(BaseAlgorithm):
         assert self.env is not None and self._env_rollouts is not None
         obs = self._last_obs
         assert isinstance(obs, np.ndarray)
-        explore_params = np.stack([rollout.params for rollout in self._env_rollouts])
-        actions = self.functional_policy.forward(explore_params, obs[:, None, :].astype(np.float32))[:, 0]
+        if self._rollout_layers is None:
+            # The envs' exploration policies as one batch: rebuilt only when one of them changes
+            explore_params = np.stack([rollout.params for rollout in self._env_rollouts])
+            self._rollout_layers = self.functional_policy.numpy_layers(explore_params)
+        actions = self.functional_policy.apply_numpy_layers(self._rollout_layers, obs[:, None, :].astype(np.float32))[:, 0]
         new_obs, rewards, dones, infos = self.env.step(self._action_low + (actions + 1.0) * self._action_half_range)
         self.num_timesteps += self.env.num_envs
         callback.update_locals(locals())
@@ -435,6 +441,7 @@ class BasePCVF(BaseAlgorithm):
         self._record_actor_return(rollout)
         self.train()
         self._env_rollouts[env_index] = self._new_env_rollout()
+        self._rollout_layers = None
         if episode_end:
             self._episode_num += 1
             if log_interval is not None and self._episode_num % log_interval == 0:

@@ -71,13 +71,34 @@ class FunctionalPolicy:
         """
         if isinstance(params, th.Tensor):
             return self._forward_torch(params, obs)  # type: ignore[arg-type]
-        hidden = obs
+        return self.apply_numpy_layers(self.numpy_layers(params), obs)  # type: ignore[arg-type]
+
+    def numpy_layers(self, params: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
+        """
+        The layers of numpy parameter vectors in the form :meth:`apply_numpy_layers` takes: a rollout
+        computes them once per exploration policy instead of once per step.
+
+        :param params: Flat parameter vector(s) ``(..., P)``
+        :return: For every layer, the transposed weight ``(..., n_in, n_out)`` and the bias ``(..., 1, n_out)``
+        """
+        layers = []
         for index in range(self.n_layers):
             weight, bias = self.layer_params(params, index)  # type: ignore[arg-type]
-            hidden = hidden @ weight.swapaxes(-1, -2) + bias[..., None, :]
+            layers.append((np.ascontiguousarray(weight.swapaxes(-1, -2)), bias[..., None, :].copy()))
+        return layers
+
+    def apply_numpy_layers(self, layers: list[tuple[np.ndarray, np.ndarray]], obs: np.ndarray) -> np.ndarray:
+        """
+        :param layers: Output of :meth:`numpy_layers`
+        :param obs: Observations, shaped as for :meth:`forward`
+        :return: Actions in [-1, 1]
+        """
+        hidden = obs
+        for index, (weight_t, bias) in enumerate(layers):
+            hidden = hidden @ weight_t + bias
             if index < self.n_layers - 1:
-                hidden = np.maximum(hidden, 0)
-        return np.tanh(hidden)
+                np.maximum(hidden, 0, out=hidden)
+        return np.tanh(hidden, out=hidden)
 
     def _forward_torch(self, params: th.Tensor, obs: th.Tensor) -> th.Tensor:
         # Features-first layout (..., features, N) lets every layer be one fused addmm / baddbmm:
