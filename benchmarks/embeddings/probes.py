@@ -1,0 +1,183 @@
+"""
+Learned probe states (thesis 4.5, Figures 10-12) and fixed random probes (section 6's suggestion).
+
+State PCAC (thesis Table 1 defaults: [512, 512, 512] critic, 3-64-1 policy, no observation
+normalisation, so probe states are raw Pendulum-v1 observations ``(cos, sin, angular velocity)`` and
+need no de-normalisation) learns Pendulum-v1 with one of ``CONFIGS``:
+
+- ``fingerprint-128`` / ``fingerprint-10``: learned probe states (standard-normal initialisation);
+- ``random_probes-128`` / ``random_probes-10``: the same probes drawn once and frozen;
+- ``neuron-xavier`` / ``neuron-normal``: the neuron embedding (124-d neuron vectors, thesis 4.5)
+  whose input neuron vectors, transposed, read as 124 states.
+
+For each run the probe states before and after training go to ``probes/<config>_seed<seed>.npz``
+and one CSV row to ``probes.csv``: the deterministic evaluation return, the fraction of probes within
+0.1 of the unit circle (``|sqrt(cos^2 + sin^2) - 1| < 0.1``) before and after training, the fraction
+that are reachable observations (within 0.1 of the circle and ``|velocity| <= 8``), and the mean
+distance a probe moved. Finished runs are skipped, so the script resumes::
+
+    python -m benchmarks.embeddings.probes --timesteps 100000 --seeds 0 1 --configs fingerprint-128 random_probes-128
+    python -m benchmarks.embeddings.probes --plot
+"""
+
+import argparse
+import csv
+import datetime
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+RESULTS_DIR = Path(__file__).parents[1] / "results" / "embeddings"
+ENV_ID = "Pendulum-v1"
+MAX_SPEED = 8.0
+CONFIGS: dict[str, tuple[str, dict[str, Any]]] = {
+    "fingerprint-128": ("fingerprint", dict(n_probes=128)),
+    "fingerprint-10": ("fingerprint", dict(n_probes=10)),
+    "random_probes-128": ("random_probes", dict(n_probes=128)),
+    "random_probes-10": ("random_probes", dict(n_probes=10)),
+    "neuron-xavier": ("neuron", dict(embedding_dim=124, input_init="xavier")),
+    "neuron-normal": ("neuron", dict(embedding_dim=124, input_init="normal")),
+}
+COLUMNS = [
+    "config", "embedding", "n_probes", "seed", "env_steps", "wall_s", "eval_mean", "eval_std", "eval_episodes",
+    "frac_circle_before", "frac_circle_after", "frac_reachable_after", "mean_shift", "date",
+]  # fmt: skip
+
+
+def probe_states(embedding: Any) -> np.ndarray:
+    """
+    :param embedding: A fingerprint (probe states) or neuron (input neuron vectors) embedding
+    :return: Its probe states as observations ``(n, obs_dim)``
+    """
+    states = embedding.probes if hasattr(embedding, "probes") else embedding.input_embeddings.T
+    return states.detach().cpu().numpy().copy()
+
+
+def near_circle(states: np.ndarray, tolerance: float = 0.1) -> np.ndarray:
+    """
+    :param states: Pendulum observations ``(n, 3)``: cos, sin, angular velocity
+    :param tolerance: Allowed distance from the unit circle
+    :return: Boolean mask of the states within ``tolerance`` of the unit circle
+    """
+    return np.abs(np.hypot(states[:, 0], states[:, 1]) - 1.0) < tolerance
+
+
+def run(config: str, seed: int, timesteps: int, eval_episodes: int, output_dir: Path) -> dict[str, Any]:
+    """
+    :param config: One of ``CONFIGS``
+    :param seed: Seed
+    :param timesteps: Training env steps
+    :param eval_episodes: Deterministic evaluation episodes
+    :param output_dir: Folder of ``probes/``
+    :return: The CSV row
+    """
+    import torch as th
+    from stable_baselines3.common.env_util import make_vec_env
+    from stable_baselines3.common.evaluation import evaluate_policy
+
+    from sb3_pcvf import PCAC
+
+    th.set_num_threads(1)
+    embedding, embedding_kwargs = CONFIGS[config]
+    model = PCAC("MlpPolicy", make_vec_env(ENV_ID, seed=seed), value_input="state", embedding=embedding,
+                 embedding_kwargs=embedding_kwargs, seed=seed)  # fmt: skip
+    before = probe_states(model.critic.embedding)
+    start = time.perf_counter()
+    model.learn(timesteps)
+    wall = time.perf_counter() - start
+    after = probe_states(model.critic.embedding)
+    mean, std = evaluate_policy(model, make_vec_env(ENV_ID, seed=seed + 10_000), n_eval_episodes=eval_episodes)
+    (output_dir / "probes").mkdir(parents=True, exist_ok=True)
+    np.savez(output_dir / "probes" / f"{config}_seed{seed}.npz", before=before, after=after)
+    reachable = near_circle(after) & (np.abs(after[:, 2]) <= MAX_SPEED)
+    return dict(
+        config=config,
+        embedding=embedding,
+        n_probes=len(after),
+        seed=seed,
+        env_steps=model.num_timesteps,
+        wall_s=round(wall, 1),
+        eval_mean=round(float(mean), 1),
+        eval_std=round(float(std), 1),
+        eval_episodes=eval_episodes,
+        frac_circle_before=round(float(near_circle(before).mean()), 4),
+        frac_circle_after=round(float(near_circle(after).mean()), 4),
+        frac_reachable_after=round(float(reachable.mean()), 4),
+        mean_shift=round(float(np.linalg.norm(after - before, axis=1).mean()), 4),
+        date=datetime.date.today().isoformat(),
+    )
+
+
+def plot(output_dir: Path, seed: int = 0) -> None:
+    """
+    Probe states before (gray) and after (coloured by angular velocity) training, in the (cos, sin)
+    plane with the unit circle, one panel per config with a saved run of ``seed`` (``probes.png``).
+
+    :param output_dir: Folder of ``probes/``
+    :param seed: Seed of the runs to show
+    """
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    runs = [(config, output_dir / "probes" / f"{config}_seed{seed}.npz") for config in CONFIGS]
+    runs = [(config, path) for config, path in runs if path.exists()]
+    fig, axes = plt.subplots(1, len(runs), figsize=(4.2 * len(runs), 4.4), squeeze=False)
+    angle = np.linspace(0, 2 * np.pi, 200)
+    for ax, (config, path) in zip(axes[0], runs):
+        with np.load(path) as data:
+            before, after = data["before"], data["after"]
+        ax.plot(np.cos(angle), np.sin(angle), color="black", lw=1)
+        for ring in (0.9, 1.1):
+            ax.plot(ring * np.cos(angle), ring * np.sin(angle), color="black", lw=0.5, ls=":")
+        for start, end in zip(before, after):
+            ax.plot([start[0], end[0]], [start[1], end[1]], color="tab:blue", lw=0.5, alpha=0.4)
+        ax.scatter(before[:, 0], before[:, 1], color="gray", alpha=0.4, s=12, label="before")
+        points = ax.scatter(after[:, 0], after[:, 1], c=np.clip(after[:, 2], -MAX_SPEED, MAX_SPEED), cmap="coolwarm",
+                            vmin=-MAX_SPEED, vmax=MAX_SPEED, s=16, label="after")  # fmt: skip
+        ax.set_title(f"{config} (seed {seed}): {near_circle(after).mean():.0%} near circle")
+        ax.set_xlabel("cos(theta)")
+        ax.set_aspect("equal")
+        ax.grid(alpha=0.3)
+    axes[0][0].set_ylabel("sin(theta)")
+    axes[0][0].legend(loc="lower left", fontsize=8)
+    fig.colorbar(points, ax=axes[0].tolist(), label="angular velocity (clipped to [-8, 8])", shrink=0.8)
+    fig.savefig(output_dir / "probes.png", dpi=100, bbox_inches="tight")
+    plt.close(fig)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--configs", nargs="+", choices=list(CONFIGS), default=list(CONFIGS))
+    parser.add_argument("--seeds", type=int, nargs="+", default=[0])
+    parser.add_argument("--timesteps", type=int, default=100_000)
+    parser.add_argument("--eval-episodes", type=int, default=10)
+    parser.add_argument("--output-dir", type=Path, default=RESULTS_DIR)
+    parser.add_argument("--plot", action="store_true", help="only redraw probes.png from the saved runs")
+    args = parser.parse_args()
+    if not args.plot:
+        results = args.output_dir / "probes.csv"
+        done = set()
+        if results.exists():
+            with open(results) as file:
+                done = {(row["config"], int(row["seed"]), int(row["env_steps"])) for row in csv.DictReader(file)}
+        for seed in args.seeds:
+            for config in args.configs:
+                if (config, seed, args.timesteps) in done:
+                    continue
+                row = run(config, seed, args.timesteps, args.eval_episodes, args.output_dir)
+                is_new = not results.exists()
+                with open(results, "a", newline="") as file:
+                    writer = csv.DictWriter(file, fieldnames=COLUMNS)
+                    if is_new:
+                        writer.writeheader()
+                    writer.writerow(row)
+                print(row, flush=True)
+    plot(args.output_dir)
+
+
+if __name__ == "__main__":
+    main()
