@@ -186,6 +186,21 @@ def test_two_workers_share_one_sqlite_study(tmp_path):
     assert model.batch_size == 2 ** trial.params["batch_size_pow"]
 
 
+@pytest.mark.parametrize("algo", sorted(KEYS))
+def test_optimize_runs_a_trial_for_every_key(tmp_path, monkeypatch, algo):
+    monkeypatch.chdir(tmp_path)
+    manager = make_manager(
+        algo, "Pendulum-v1", tmp_path, n_timesteps=200, n_evaluations=1, n_eval_episodes=1,
+        optimize_hyperparameters=True, n_trials=1, sampler="random", pruner="none", no_optim_plots=True,
+    )
+    assert manager.setup_experiment() is None
+    manager.hyperparameters_optimization()
+    # Default storage: a journal file in the log folder
+    storage = optuna.storages.JournalStorage(optuna.storages.journal.JournalFileBackend(manager.storage))
+    study = optuna.load_study(study_name=f"{algo}_Pendulum-v1", storage=storage)
+    assert [trial.state for trial in study.trials] == [optuna.trial.TrialState.COMPLETE]
+
+
 @pytest.mark.parametrize("algo, env_id, conf", yml_entries())
 def test_every_yml_entry_builds_a_model(tmp_path, monkeypatch, algo, env_id, conf):
     monkeypatch.chdir(tmp_path)  # MuJoCo may write its log here
