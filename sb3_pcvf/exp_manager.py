@@ -26,12 +26,12 @@ from typing import Any, Callable, Optional
 
 import optuna
 import yaml
-from sqlalchemy.exc import SQLAlchemyError
 from rl_zoo3.exp_manager import ExperimentManager
+from sqlalchemy.exc import SQLAlchemyError
 from stable_baselines3.common.callbacks import BaseCallback
 
 from sb3_pcvf.hyperparams_opt import FOLDED_KEYS, base_hyperparams, fold_hyperparams
-from sb3_pcvf.zoo import KEYS
+from sb3_pcvf.zoo import PCVF_ALGOS
 
 HYPERPARAMS_DIR = Path(__file__).parent / "hyperparams"
 
@@ -47,7 +47,7 @@ def resolve_config(algo: str, env_id: str, config: Optional[str]) -> Optional[st
         shipped = HYPERPARAMS_DIR / config
         return str(shipped) if not os.path.exists(config) and shipped.is_file() else config
     ours = HYPERPARAMS_DIR / f"{algo}.yml"
-    if algo in KEYS or (ours.is_file() and env_id in yaml.safe_load(ours.read_text())):
+    if algo in PCVF_ALGOS or (ours.is_file() and env_id in yaml.safe_load(ours.read_text())):
         return str(ours)
     return None
 

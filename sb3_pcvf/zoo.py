@@ -10,32 +10,29 @@ A key that stands for one ``value_input`` of a more general class (``ss_pcac``, 
 ``ALGOS[key](env=..., **hyperparams)`` and loads them as ``ALGOS[key].load(path)``, and both see the
 variant. The general keys ``pcac`` and ``cmp_pcac`` are the classes themselves (``value_input``
 defaults to ``"state"`` and may be set in the yml).
-
-Keys whose class is not importable from ``sb3_pcvf`` (a family still being written) are left out.
 """
 
 import inspect
 from collections.abc import Iterator
 from contextlib import contextmanager
 from types import ModuleType
-from typing import Any, Optional
+from typing import Any
 
 from stable_baselines3.common.base_class import BaseAlgorithm
 
-import sb3_pcvf
-from sb3_pcvf import hyperparams_opt
+from sb3_pcvf import PAVF, PCAC, PSSVF, PSVF, ComparingPCAC, NStepPCAC, hyperparams_opt
 
 
-def fix_value_input(algo_class: type[BaseAlgorithm], value_input: str, name: str, key: str) -> type[BaseAlgorithm]:
+def fix_value_input(algo_class: type[BaseAlgorithm], fixed: str, name: str, key: str) -> type[BaseAlgorithm]:
     """
     :param algo_class: A class with a ``value_input`` argument
-    :param value_input: The value the subclass fixes
+    :param fixed: The ``value_input`` the subclass fixes
     :param name: Name of the subclass
     :param key: Its zoo key, for docs and error messages
-    :return: A subclass of ``algo_class`` whose ``value_input`` is always ``value_input``
+    :return: A subclass of ``algo_class`` whose ``value_input`` is always ``fixed``
     """
 
-    def __init__(self: BaseAlgorithm, policy: Any, env: Any, value_input: str = value_input, **kwargs: Any) -> None:
+    def __init__(self: BaseAlgorithm, policy: Any, env: Any, value_input: str = fixed, **kwargs: Any) -> None:
         if value_input != fixed:
             raise ValueError(
                 f"The algorithm key {key!r} fixes value_input={fixed!r}, got value_input={value_input!r}; "
@@ -43,46 +40,32 @@ def fix_value_input(algo_class: type[BaseAlgorithm], value_input: str, name: str
             )
         algo_class.__init__(self, policy, env, value_input=value_input, **kwargs)  # type: ignore[call-arg]
 
-    fixed = value_input
+    # help() and the samplers see the options of algo_class
     signature = inspect.signature(algo_class.__init__)
     __init__.__signature__ = signature.replace(  # type: ignore[attr-defined]
         parameters=[
             param.replace(default=fixed) if param.name == "value_input" else param for param in signature.parameters.values()
         ]
     )
-    doc = f"{algo_class.__name__} with ``value_input={value_input!r}`` (rl-zoo3 key ``{key}``)."
+    doc = f"{algo_class.__name__} with ``value_input={fixed!r}`` (rl-zoo3 key ``{key}``)."
     return type(name, (algo_class,), {"__init__": __init__, "__doc__": doc, "__module__": __name__})
 
 
-# Each key: (class exported by sb3_pcvf, value_input its subclass fixes or None, name of that subclass)
-KEYS: dict[str, tuple[str, Optional[str], Optional[str]]] = {
-    "pcac": ("PCAC", None, None),
-    "ss_pcac": ("PCAC", "start_state", "StartStatePCAC"),
-    "sa_pcac": ("PCAC", "state_action", "StateActionPCAC"),
-    "nstep_pcac": ("NStepPCAC", None, None),
-    "cmp_pcac": ("ComparingPCAC", None, None),
-    "cmp_ss_pcac": ("ComparingPCAC", "start_state", "ComparingStartStatePCAC"),
-    "pssvf": ("PSSVF", None, None),
-    "psvf": ("PSVF", None, None),
-    "pavf": ("PAVF", None, None),
+StartStatePCAC = fix_value_input(PCAC, "start_state", "StartStatePCAC", "ss_pcac")
+StateActionPCAC = fix_value_input(PCAC, "state_action", "StateActionPCAC", "sa_pcac")
+ComparingStartStatePCAC = fix_value_input(ComparingPCAC, "start_state", "ComparingStartStatePCAC", "cmp_ss_pcac")
+
+PCVF_ALGOS: dict[str, type[BaseAlgorithm]] = {
+    "pcac": PCAC,
+    "ss_pcac": StartStatePCAC,
+    "sa_pcac": StateActionPCAC,
+    "nstep_pcac": NStepPCAC,
+    "cmp_pcac": ComparingPCAC,
+    "cmp_ss_pcac": ComparingStartStatePCAC,
+    "pssvf": PSSVF,
+    "psvf": PSVF,
+    "pavf": PAVF,
 }
-
-
-def _make_algos() -> dict[str, type[BaseAlgorithm]]:
-    """:return: Zoo key -> algorithm class, for every key whose class is importable from ``sb3_pcvf``"""
-    algos = {}
-    for key, (class_name, value_input, subclass_name) in KEYS.items():
-        algo_class = getattr(sb3_pcvf, class_name, None)
-        if algo_class is None:
-            continue
-        if value_input is not None and subclass_name is not None:
-            algo_class = fix_value_input(algo_class, value_input, subclass_name, key)
-        algos[key] = algo_class
-    return algos
-
-
-PCVF_ALGOS = _make_algos()
-MISSING_KEYS = [key for key in KEYS if key not in PCVF_ALGOS]
 
 
 def register() -> dict[str, type[BaseAlgorithm]]:

@@ -19,7 +19,7 @@ from rl_zoo3.utils import ALGOS  # noqa: E402
 from sb3_pcvf.enjoy import enjoy  # noqa: E402
 from sb3_pcvf.exp_manager import HYPERPARAMS_DIR, PCVFExperimentManager, resolve_config  # noqa: E402
 from sb3_pcvf.hyperparams_opt import base_hyperparams, convert_pcvf_params, fold_hyperparams, sampler_for  # noqa: E402
-from sb3_pcvf.zoo import KEYS, PCVF_ALGOS, register  # noqa: E402
+from sb3_pcvf.zoo import PCVF_ALGOS, register  # noqa: E402
 
 register()
 
@@ -186,7 +186,7 @@ def test_two_workers_share_one_sqlite_study(tmp_path):
     assert model.batch_size == 2 ** trial.params["batch_size_pow"]
 
 
-@pytest.mark.parametrize("algo", sorted(KEYS))
+@pytest.mark.parametrize("algo", sorted(PCVF_ALGOS))
 def test_optimize_runs_a_trial_for_every_key(tmp_path, monkeypatch, algo):
     monkeypatch.chdir(tmp_path)
     manager = make_manager(
@@ -220,7 +220,7 @@ def test_every_yml_entry_builds_a_model(tmp_path, monkeypatch, algo, env_id, con
 
 
 def test_keys_fix_value_input(tmp_path):
-    assert set(PCVF_ALGOS) == set(KEYS), "every algorithm family is importable from sb3_pcvf"
+    assert set(ALGOS) >= {"pcac", "ss_pcac", "sa_pcac", "nstep_pcac", "cmp_pcac", "cmp_ss_pcac", "pssvf", "psvf", "pavf", "td3"}
     for key, value_input in [("pcac", "state"), ("ss_pcac", "start_state"), ("sa_pcac", "state_action"), ("cmp_ss_pcac", "start_state")]:
         model = ALGOS[key]("MlpPolicy", "Pendulum-v1", policy_kwargs=dict(net_arch=dict(pi=[4], vf=[4])))
         assert model.value_input == value_input
@@ -326,4 +326,4 @@ def test_every_yml_file_ships_in_the_package():
     package = ROOT / "sb3_pcvf"
     shipped = {path for pattern in patterns for path in package.glob(pattern)}
     assert set(HYPERPARAMS_DIR.rglob("*.yml")) <= shipped
-    assert {f"{key}.yml" for key in KEYS} | {f"{algo}.yml" for algo in BASELINES} <= {path.name for path in shipped}
+    assert {f"{key}.yml" for key in PCVF_ALGOS} | {f"{algo}.yml" for algo in BASELINES} <= {path.name for path in shipped}
