@@ -1,4 +1,4 @@
-"""N-step PCAC, Comparing PCAC, PSSVF / PSVF / PAVF: learning runs, targets by hand, save/load, several actors, bad options."""
+"""NStepPCAC, ComparingPCAC, PSSVF, PSVF, PAVF: learning runs, targets by hand, save/load, several actors, bad options."""
 
 from typing import Optional
 
@@ -19,7 +19,7 @@ PROBES = dict(embedding_kwargs=dict(n_probes=4))
 FROZEN = dict(TINY, critic_steps=0, actor_steps=0)
 VARIANTS = {
     "nstep": (NStepPCAC, dict(n_steps=50, **PROBES)),
-    "nstep_target": (NStepPCAC, dict(n_steps=50, tau=0.05, **PROBES)),
+    "nstep_no_target": (NStepPCAC, dict(n_steps=50, tau=1.0, **PROBES)),
     "comparing_state": (ComparingPCAC, dict(value_input="state", **PROBES)),
     "comparing_start_state": (
         ComparingPCAC,
@@ -103,9 +103,7 @@ def test_learn_early_terminating_env(name):
 @pytest.mark.parametrize("terminal", [True, False])
 def test_nstep_targets_by_hand(terminal):
     gamma = 0.5
-    model = NStepPCAC(
-        "MlpPolicy", counting_env(terminal), n_steps=2, gamma=gamma, **FROZEN, **PROBES, seed=0
-    )
+    model = NStepPCAC("MlpPolicy", counting_env(terminal), n_steps=2, gamma=gamma, **FROZEN, **PROBES, seed=0)
     model.learn(5)
     # Segments of 2, 2 and 1 steps; rewards 1..5; the last one ends the episode at obs 5
     rows = held_rows(model)
@@ -117,7 +115,7 @@ def test_nstep_targets_by_hand(terminal):
     assert model.replay_buffer.n_policies == 3
 
     batch = model.replay_buffer.sample(3, indices=np.arange(3))
-    critic = model.critic
+    critic = model.policy.critic_target  # the default keeps a target critic
     with th.no_grad():
         params = th.as_tensor(model.replay_buffer.bank.get(model.replay_buffer.policy_ids[:3]))
         next_values = critic(critic.embedding(params), obs=th.tensor([[2.0], [4.0], [5.0]]))
@@ -128,9 +126,7 @@ def test_nstep_targets_by_hand(terminal):
 @pytest.mark.parametrize("terminal", [True, False])
 def test_nstep_episode_shorter_than_n(terminal):
     gamma = 0.5
-    model = NStepPCAC(
-        "MlpPolicy", counting_env(terminal), n_steps=10, gamma=gamma, **FROZEN, **PROBES, seed=0
-    )
+    model = NStepPCAC("MlpPolicy", counting_env(terminal), n_steps=10, gamma=gamma, **FROZEN, **PROBES, seed=0)
     model.learn(10)
     rows = held_rows(model)
     partial_return = sum(gamma**step * (step + 1) for step in range(5))
@@ -228,7 +224,9 @@ def test_symmetric_comparing_critic_is_antisymmetric(value_input, symmetric):
 
 @pytest.mark.parametrize("value_input", ["state", "start_state"])
 def test_comparing_actor_meets_replay_policies_on_their_own_states(value_input):
-    model = ComparingPCAC("MlpPolicy", "Pendulum-v1", value_input=value_input, n_actors=2, batch_size=6, **TINY, **PROBES, seed=0)
+    model = ComparingPCAC(
+        "MlpPolicy", "Pendulum-v1", value_input=value_input, n_actors=2, batch_size=6, **TINY, **PROBES, seed=0
+    )
     model.learn(200)
     critic = model.critic
     calls = []
@@ -298,7 +296,7 @@ def test_three_actors(name):
     assert model.actor is model.actors[int(np.argmax([mean for mean, _ in results]))]
 
 
-@pytest.mark.parametrize("name", ["nstep_target", "comparing_state", "pavf"])
+@pytest.mark.parametrize("name", ["nstep", "comparing_state", "pavf"])
 def test_same_seed_same_result(name):
     first, second = (make_model(name, "Pendulum-v1", seed=3).learn(400) for _ in range(2))
     th.testing.assert_close(first.actor.params, second.actor.params, rtol=0.0, atol=0.0)

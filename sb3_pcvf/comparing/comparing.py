@@ -178,12 +178,13 @@ class ComparingPCAC(PCAC):
         for _ in range(self.critic_steps):
             batch = self.replay_buffer.sample(self.batch_size)
             embeddings = critic.embedding(batch.policy_params)[batch.policy_index]
-            inputs = {}
+            inputs: dict[str, th.Tensor] = {}
             if self.value_input == "state":
                 inputs = dict(obs_1=batch.data["obs"][first], obs_2=batch.data["obs"][second])
             logits = critic(embeddings[first], embeddings[second], **inputs)
             returns = batch.data["target"]
-            loss = F.binary_cross_entropy_with_logits(logits, comparison_targets(returns[first], returns[second], self.margin))
+            targets = comparison_targets(returns[first], returns[second], self.margin)
+            loss = F.binary_cross_entropy_with_logits(logits, targets)
             self._critic_gradient_step(loss)
             losses.append(loss.item())
         if losses:
@@ -200,7 +201,7 @@ class ComparingPCAC(PCAC):
             others = critic.embedding(batch.policy_params)[batch.policy_index]
         actors = critic.embedding(self.policy.actor_params())
         n_rows = len(others)
-        inputs = {}
+        inputs: dict[str, th.Tensor] = {}
         if self.value_input == "state":
             obs = batch.data["obs"].repeat(self.n_actors, 1)
             inputs = dict(obs_1=obs, obs_2=obs)

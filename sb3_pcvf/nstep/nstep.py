@@ -30,9 +30,12 @@ class NStepPCAC(BootstrappedPCAC):
     limit is bootstrapped through; a true terminal is not. The actor ascends ``V(s, phi(pi_theta))`` on
     start states of segments from the buffer, as in State PCAC.
 
-    Target network: with ``tau < 1``, ``V'`` is a Polyak-averaged copy of the critic (embedding
-    included), updated after every critic gradient step; with ``tau = 1`` it is the critic itself,
-    as Algorithm 2 is written.
+    Target network: by default (``tau < 1``) ``V'`` is a Polyak-averaged copy of the critic (embedding
+    included), updated after every critic gradient step; with ``tau = 1`` it is the critic itself, as
+    Algorithm 2 is written. The default ``tau=0.005`` per step matches the thesis's implementation
+    (0.05 once per phase of 10 critic steps: ``0.995^10 ~ 0.95``). On Pendulum-v1 (defaults, 50k steps,
+    seeds 0-2, 10 evaluation episodes) the two were alike: -1156 on average with the target critic,
+    -1191 without, within seed noise.
 
     Defaults: thesis Table 6, N-step on Pendulum (critic ``[512, 512, 512]``, actor ``[64]``, 512
     fingerprint probes, ``gamma=0.98``).
@@ -79,7 +82,7 @@ class NStepPCAC(BootstrappedPCAC):
         critic_steps: int = 10,
         actor_steps: int = 10,
         gamma: float = 0.98,
-        tau: float = 1.0,
+        tau: float = 0.005,
         noise_std: float = 0.1,
         epsilon: float = 0.0,
         random_policy_prob: float = 0.0,

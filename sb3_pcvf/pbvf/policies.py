@@ -29,7 +29,8 @@ class BootstrappedPolicy(PCVFPolicy):
         super()._build(lr_schedule)
         self.critic_target: Optional[nn.Module] = None
         if self.target_critic:
-            critic_target = self.make_critic(make_embedding(self.embedding_name, self.functional_policy, self.embedding_kwargs))
+            embedding = make_embedding(self.embedding_name, self.functional_policy, self.embedding_kwargs)
+            critic_target = self.make_critic(embedding)
             critic_target.load_state_dict(self.critic.state_dict())
             self.critic_target = critic_target.requires_grad_(False)
 
