@@ -46,7 +46,7 @@ def test_learning_continues_after_load_with_buffer(tmp_path):
     model.save_replay_buffer(tmp_path / "buffer.pkl")
 
     loaded = PCAC.load(tmp_path / "model.zip", env=make_vec_env("Pendulum-v1"))
-    loaded.load_replay_buffer(tmp_path / "buffer.pkl")
+    loaded.load_replay_buffer(tmp_path / "buffer.pkl", truncate_last_traj=True)
     assert loaded.replay_buffer.size() == 400 and loaded.replay_buffer.n_policies == 2
     np.testing.assert_array_equal(
         loaded.replay_buffer.bank.get(loaded.replay_buffer.policy_ids[:400]),

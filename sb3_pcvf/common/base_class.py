@@ -316,11 +316,13 @@ class BasePCVF(BaseAlgorithm):
         """
         save_to_pkl(path, self.replay_buffer, self.verbose)
 
-    def load_replay_buffer(self, path: Union[str, pathlib.Path, io.BufferedIOBase]) -> None:
+    def load_replay_buffer(self, path: Union[str, pathlib.Path, io.BufferedIOBase], truncate_last_traj: bool = True) -> None:
         """
         Load a replay buffer saved by ``save_replay_buffer``.
 
         :param path: Source pickle file
+        :param truncate_last_traj: Accepted for compatibility with SB3's off-policy algorithms (rl-zoo3
+            passes it); it has no effect, since rows are only stored for finished rollouts
         """
         replay_buffer = load_from_pkl(path, self.verbose)
         if not isinstance(replay_buffer, PolicyReplayBuffer):
