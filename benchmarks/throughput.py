@@ -4,7 +4,8 @@ Pendulum-v1, measured side by side in one run, each measurement in a fresh proce
 
 Reports, as medians over ``--repeats``:
 
-- env steps per second while training (TD3 after its ``learning_starts``; PCAC after a warm-up);
+- env steps per second while training (TD3 after its ``learning_starts``; PCAC after a warm-up), and
+  TD3's rate over the zoo's whole 20k-step budget, whose first 10k steps do not train;
 - the time split of a PCAC episode (rollout / critic steps / actor steps) and the same pieces timed
   alone (rollout without gradient steps, critic steps alone, actor steps alone);
 - replay-buffer bytes per transition once the 200k buffer is full, against the ideal (row fields plus
@@ -45,7 +46,8 @@ def measure_td3(train_steps: int, threads: int, seed: int) -> dict[str, float]:
     :param train_steps: Env steps timed after ``learning_starts``
     :param threads: Torch threads
     :param seed: Seed
-    :return: Training env steps per second
+    :return: Env steps per second while training (after ``learning_starts``), and over the zoo's whole
+        budget (``n_timesteps``, warm-up included) computed from the two measured phases
     """
     import torch as th
     from stable_baselines3 import TD3
@@ -77,8 +79,15 @@ def measure_td3(train_steps: int, threads: int, seed: int) -> dict[str, float]:
         action_noise=NormalActionNoise(np.zeros(1), hyperparams["noise_std"] * np.ones(1)),
         seed=seed,
     )
+    start = time.perf_counter()
     model.learn(learning_starts + train_steps, callback=StartClock())
-    return {"steps_per_s": train_steps / (time.perf_counter() - StartClock.start)}
+    warm_up = StartClock.start - start
+    steps_per_s = train_steps / (time.perf_counter() - StartClock.start)
+    budget = hyperparams["n_timesteps"]
+    return {
+        "steps_per_s": steps_per_s,
+        "zoo_budget_steps_per_s": budget / (warm_up + (budget - learning_starts) / steps_per_s),
+    }
 
 
 def measure_pcac(timed_steps: int, threads: int, seed: int) -> dict[str, float]:
@@ -204,9 +213,11 @@ def main() -> None:
         "env": ENV_ID,
         "seeds": list(range(args.repeats)),
         "td3_steps_per_s": median("td3", "steps_per_s"),
+        "td3_zoo_budget_steps_per_s": median("td3", "zoo_budget_steps_per_s"),
         "pcac_steps_per_s": pcac["steps_per_s"],
         "speed_ratio_pcac_over_td3": float(np.median(paired)),
         "speed_ratio_target": 15.0,
+        "speed_ratio_pcac_over_td3_zoo_budget": pcac["steps_per_s"] / median("td3", "zoo_budget_steps_per_s"),
         "pcac_episode_ms": {key: value for key, value in pcac.items() if key != "steps_per_s"},
         "episode_over_pieces_alone": loop_ms / alone_ms,
         "episode_over_pieces_target": 1.25,
