@@ -9,12 +9,15 @@ for the budget)
 saves its actor every ``save_freq`` steps and re-initialises the actor (weights, target and Adam
 state; the critic and replay buffer are kept) every ``reinit_freq`` steps, so the set spans
 ``total_steps / reinit_freq`` improvement paths. Datasets are cached as ``.npz``; existing files are
-skipped, so the script resumes::
+skipped, so the script resumes. ``--describe`` writes ``datasets.csv``: sizes, and the returns of one
+full-length deterministic episode of every TD3 policy::
 
     python -m benchmarks.embeddings.datasets --seed 0
+    python -m benchmarks.embeddings.datasets --describe
 """
 
 import argparse
+import csv
 import time
 from pathlib import Path
 from typing import NamedTuple
@@ -27,7 +30,7 @@ from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.noise import NormalActionNoise
 from torch.nn.utils import parameters_to_vector
 
-from benchmarks.embeddings.rollouts import rollout
+from benchmarks.embeddings.rollouts import evaluate, rollout
 from sb3_pcvf.common.functional_policy import FunctionalPolicy
 
 DATA_DIR = Path(__file__).parents[1] / "results" / "embeddings" / "data"
@@ -40,6 +43,10 @@ TD3_SETTINGS = {
 }
 # Random networks: inputs, outputs (130 = 65 probes x 2 outputs: thesis A.2.2), networks, states each
 RANDOM_SETTINGS = (4, 2, 300, 100)
+
+
+DESCRIBE_COLUMNS = ["dataset", "policies", "paths", "pairs", "obs_dim", "action_dim", "policy_params",
+                    "return_min", "return_median", "return_max"]  # fmt: skip
 
 
 class PolicyDataset(NamedTuple):
@@ -202,13 +209,39 @@ def split_by_policy(n_policies: int, val_fraction: float, seed: int) -> np.ndarr
     return is_val
 
 
+def describe(data_dir: Path, output: Path) -> None:
+    """
+    :param data_dir: Folder of the cached datasets
+    :param output: CSV file, one row per dataset
+    """
+    rows = []
+    for name in DATASETS:
+        dataset = load_dataset(data_dir / f"{name}.npz")
+        row = dict(dataset=name, policies=len(dataset.params), paths=len(set(dataset.path)), pairs=len(dataset.obs),
+                   obs_dim=dataset.obs_dim, action_dim=dataset.action_dim, policy_params=dataset.params.shape[1])  # fmt: skip
+        if name in TD3_SETTINGS:
+            env_id = TD3_SETTINGS[name][0]
+            returns = [evaluate(env_id, dataset.functional_policy, params, 1, seed=0)[0] for params in dataset.params]
+            row.update(return_min=round(min(returns), 1), return_median=round(float(np.median(returns)), 1),
+                       return_max=round(max(returns), 1))  # fmt: skip
+        rows.append(row)
+    with open(output, "w", newline="") as file:
+        writer = csv.DictWriter(file, fieldnames=DESCRIBE_COLUMNS)
+        writer.writeheader()
+        writer.writerows(rows)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--datasets", nargs="+", choices=DATASETS, default=list(DATASETS))
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--output-dir", type=Path, default=DATA_DIR)
+    parser.add_argument("--describe", action="store_true", help="only write datasets.csv")
     args = parser.parse_args()
     th.set_num_threads(1)
+    if args.describe:
+        describe(args.output_dir, args.output_dir.parent / "datasets.csv")
+        return
     for name in args.datasets:
         path = args.output_dir / f"{name}.npz"
         if path.exists():

@@ -213,10 +213,10 @@ def plot(output_dir: Path) -> None:
                 mean, std = losses.mean(0), losses.std(0)
                 left.plot(steps, mean, style, color=color, label=f"{embedding} {split}")
                 left.fill_between(steps, np.maximum(mean - std, 1e-6), mean + std, color=color, alpha=0.15)
-            for offset, split in ((-0.15, "train"), (0.15, "val")):
+            for offset, split in enumerate(("train", "val")):
                 rows = [row for row in finals if row["dataset"] == dataset and row["embedding"] == embedding and row["split"] == split]
                 for row in rows:
-                    x = index * 2 + (offset if split == "train" else 1 + offset)
+                    x = index * 2 + offset
                     true_loss, mean_loss = float(row["final_loss"]), float(row["mean_embedding_loss"])
                     right.plot([x, x], [true_loss, mean_loss], color=color, alpha=0.5)
                     right.scatter([x], [true_loss], color=color, marker="o", s=18)
@@ -229,7 +229,7 @@ def plot(output_dir: Path) -> None:
         right.set_yscale("log")
         right.set_xticks([i * 2 + j for i in range(len(EMBEDDINGS)) for j in (0, 1)])
         right.set_xticklabels([f"{name}\n{split}" for name in EMBEDDINGS for split in ("train", "val")], fontsize=8)
-        right.set_title(f"{dataset}: true embedding (o) vs mean embedding (x), per run")
+        right.set_title(f"{dataset}: final loss, true (o) vs mean (x) embedding")
         for ax in (left, right):
             ax.grid(alpha=0.3)
     fig.tight_layout()
