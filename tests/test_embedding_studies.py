@@ -104,10 +104,10 @@ def test_probe_runs(tmp_path):
     neuron = probes.run("neuron-normal", 0, 400, 1, tmp_path)
     assert learned["n_probes"] == frozen["n_probes"] == 10 and neuron["n_probes"] == 124
     assert learned["mean_shift"] > 0 and frozen["mean_shift"] == 0
-    with np.load(tmp_path / "probes" / "fingerprint-10_seed0.npz") as data:
+    with np.load(tmp_path / "probes" / "fingerprint-10_seed0_400.npz") as data:
         assert data["before"].shape == data["after"].shape == (10, 3)
-    probes.plot(tmp_path)
-    assert (tmp_path / "probes.png").exists()
+    probes.plot(tmp_path, 400)
+    assert (tmp_path / "probes_400.png").exists()
 
 
 def test_zero_shot(tmp_path, monkeypatch):

@@ -10,14 +10,14 @@ need no de-normalisation) learns Pendulum-v1 with one of ``CONFIGS``:
 - ``neuron-xavier`` / ``neuron-normal``: the neuron embedding (124-d neuron vectors, thesis 4.5)
   whose input neuron vectors, transposed, read as 124 states.
 
-For each run the probe states before and after training go to ``probes/<config>_seed<seed>.npz``
+For each run the probe states before and after training go to ``probes/<config>_seed<seed>_<steps>.npz``
 and one CSV row to ``probes.csv``: the deterministic evaluation return, the fraction of probes within
 0.1 of the unit circle (``|sqrt(cos^2 + sin^2) - 1| < 0.1``) before and after training, the fraction
 that are reachable observations (within 0.1 of the circle and ``|velocity| <= 8``), and the mean
 distance a probe moved. Finished runs are skipped, so the script resumes::
 
     python -m benchmarks.embeddings.probes --timesteps 100000 --seeds 0 1 --configs fingerprint-128 random_probes-128
-    python -m benchmarks.embeddings.probes --plot
+    python -m benchmarks.embeddings.probes --plot --timesteps 100000
 """
 
 import argparse
@@ -90,7 +90,7 @@ def run(config: str, seed: int, timesteps: int, eval_episodes: int, output_dir: 
     after = probe_states(model.critic.embedding)
     mean, std = evaluate_policy(model, make_vec_env(ENV_ID, seed=seed + 10_000), n_eval_episodes=eval_episodes)
     (output_dir / "probes").mkdir(parents=True, exist_ok=True)
-    np.savez(output_dir / "probes" / f"{config}_seed{seed}.npz", before=before, after=after)
+    np.savez(output_dir / "probes" / f"{config}_seed{seed}_{timesteps}.npz", before=before, after=after)
     reachable = near_circle(after) & (np.abs(after[:, 2]) <= MAX_SPEED)
     return dict(
         config=config,
@@ -110,12 +110,13 @@ def run(config: str, seed: int, timesteps: int, eval_episodes: int, output_dir: 
     )
 
 
-def plot(output_dir: Path, seed: int = 0) -> None:
+def plot(output_dir: Path, timesteps: int, seed: int = 0) -> None:
     """
     Probe states before (gray) and after (coloured by angular velocity) training, in the (cos, sin)
-    plane with the unit circle, one panel per config with a saved run of ``seed`` (``probes.png``).
+    plane with the unit circle, one panel per config with a saved run (``probes_<timesteps>.png``).
 
     :param output_dir: Folder of ``probes/``
+    :param timesteps: Training budget of the runs to show
     :param seed: Seed of the runs to show
     """
     import matplotlib
@@ -123,7 +124,7 @@ def plot(output_dir: Path, seed: int = 0) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    runs = [(config, output_dir / "probes" / f"{config}_seed{seed}.npz") for config in CONFIGS]
+    runs = [(config, output_dir / "probes" / f"{config}_seed{seed}_{timesteps}.npz") for config in CONFIGS]
     runs = [(config, path) for config, path in runs if path.exists()]
     fig, axes = plt.subplots(1, len(runs), figsize=(4.2 * len(runs), 4.4), squeeze=False)
     angle = np.linspace(0, 2 * np.pi, 200)
@@ -138,14 +139,14 @@ def plot(output_dir: Path, seed: int = 0) -> None:
         ax.scatter(before[:, 0], before[:, 1], color="gray", alpha=0.4, s=12, label="before")
         points = ax.scatter(after[:, 0], after[:, 1], c=np.clip(after[:, 2], -MAX_SPEED, MAX_SPEED), cmap="coolwarm",
                             vmin=-MAX_SPEED, vmax=MAX_SPEED, s=16, label="after")  # fmt: skip
-        ax.set_title(f"{config} (seed {seed}): {near_circle(after).mean():.0%} near circle")
+        ax.set_title(f"{config}, seed {seed}, {timesteps // 1000}k steps: {near_circle(after).mean():.0%} near circle", fontsize=9)
         ax.set_xlabel("cos(theta)")
         ax.set_aspect("equal")
         ax.grid(alpha=0.3)
     axes[0][0].set_ylabel("sin(theta)")
     axes[0][0].legend(loc="lower left", fontsize=8)
     fig.colorbar(points, ax=axes[0].tolist(), label="angular velocity (clipped to [-8, 8])", shrink=0.8)
-    fig.savefig(output_dir / "probes.png", dpi=100, bbox_inches="tight")
+    fig.savefig(output_dir / f"probes_{timesteps}.png", dpi=100, bbox_inches="tight")
     plt.close(fig)
 
 
@@ -156,7 +157,7 @@ def main() -> None:
     parser.add_argument("--timesteps", type=int, default=100_000)
     parser.add_argument("--eval-episodes", type=int, default=10)
     parser.add_argument("--output-dir", type=Path, default=RESULTS_DIR)
-    parser.add_argument("--plot", action="store_true", help="only redraw probes.png from the saved runs")
+    parser.add_argument("--plot", action="store_true", help="only redraw probes_<timesteps>.png from the saved runs")
     args = parser.parse_args()
     if not args.plot:
         results = args.output_dir / "probes.csv"
@@ -176,7 +177,7 @@ def main() -> None:
                         writer.writeheader()
                     writer.writerow(row)
                 print(row, flush=True)
-    plot(args.output_dir)
+    plot(args.output_dir, args.timesteps, seed=args.seeds[0])
 
 
 if __name__ == "__main__":
