@@ -126,9 +126,11 @@ def plot(output_dir: Path, timesteps: int, seed: int = 0) -> None:
 
     runs = [(config, output_dir / "probes" / f"{config}_seed{seed}_{timesteps}.npz") for config in CONFIGS]
     runs = [(config, path) for config, path in runs if path.exists()]
-    fig, axes = plt.subplots(1, len(runs), figsize=(4.2 * len(runs), 4.4), squeeze=False)
+    n_cols = min(3, len(runs))
+    n_rows = -(-len(runs) // n_cols)
+    fig, axes = plt.subplots(n_rows, n_cols, figsize=(4.6 * n_cols, 4.4 * n_rows), squeeze=False)
     angle = np.linspace(0, 2 * np.pi, 200)
-    for ax, (config, path) in zip(axes[0], runs):
+    for ax, (config, path) in zip(axes.flat, runs):
         with np.load(path) as data:
             before, after = data["before"], data["after"]
         ax.plot(np.cos(angle), np.sin(angle), color="black", lw=1)
@@ -139,13 +141,15 @@ def plot(output_dir: Path, timesteps: int, seed: int = 0) -> None:
         ax.scatter(before[:, 0], before[:, 1], color="gray", alpha=0.4, s=12, label="before")
         points = ax.scatter(after[:, 0], after[:, 1], c=np.clip(after[:, 2], -MAX_SPEED, MAX_SPEED), cmap="coolwarm",
                             vmin=-MAX_SPEED, vmax=MAX_SPEED, s=16, label="after")  # fmt: skip
-        ax.set_title(f"{config}, seed {seed}, {timesteps // 1000}k steps: {near_circle(after).mean():.0%} near circle", fontsize=9)
+        ax.set_title(f"{config}, seed {seed}, {timesteps // 1000}k steps\n{near_circle(after).mean():.0%} within 0.1 of the circle after")
         ax.set_xlabel("cos(theta)")
+        ax.set_ylabel("sin(theta)")
         ax.set_aspect("equal")
         ax.grid(alpha=0.3)
-    axes[0][0].set_ylabel("sin(theta)")
+    for ax in axes.flat[len(runs):]:
+        ax.axis("off")
     axes[0][0].legend(loc="lower left", fontsize=8)
-    fig.colorbar(points, ax=axes[0].tolist(), label="angular velocity (clipped to [-8, 8])", shrink=0.8)
+    fig.colorbar(points, ax=axes.ravel().tolist(), label="angular velocity after training (clipped to [-8, 8])", shrink=0.6)
     fig.savefig(output_dir / f"probes_{timesteps}.png", dpi=100, bbox_inches="tight")
     plt.close(fig)
 
