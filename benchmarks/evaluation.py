@@ -1,0 +1,109 @@
+"""
+The benchmark's evaluation callback: a fixed schedule in env steps, training time measured inside
+the training process with the evaluations left out, one curve row per evaluation.
+"""
+
+import csv
+import time
+from pathlib import Path
+from typing import Optional
+
+import numpy as np
+from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.evaluation import evaluate_policy
+from stable_baselines3.common.vec_env import VecEnv, sync_envs_normalization
+
+CURVE_COLUMNS = ["env_steps", "wall_s", "eval_mean", "eval_std", "eval_episodes", "actors_mean", "cpu_s"]
+
+
+class TimedEvalCallback(BaseCallback):
+    """
+    Evaluate deterministically at env step 0, then each time ``num_timesteps`` reaches the next
+    multiple of ``eval_freq`` (whatever the algorithm's step granularity: ARS, PPO with several envs
+    and the episodic PCVF algorithms all cross the same marks), and once more at the end of training.
+
+    Each evaluation appends a row to ``curve_path`` (columns ``CURVE_COLUMNS``): ``wall_s`` and
+    ``cpu_s`` are the wall-clock and CPU seconds of this process since training started, with the
+    evaluations' own time left out. For a model with several actors (``n_actors > 1``) every actor is
+    evaluated on the same number of episodes: ``eval_mean``/``eval_std`` are the best actor's,
+    ``actors_mean`` the mean over actors (thesis 5.3, Figures 15 and 16); otherwise ``actors_mean``
+    equals ``eval_mean``.
+
+    :param eval_env: Evaluation env, at the registered episode length
+    :param eval_freq: Evaluation period in env steps
+    :param n_eval_episodes: Deterministic episodes per evaluation (per actor)
+    :param curve_path: CSV file the rows go to (overwritten when training starts)
+    :param max_wall_s: Stop training once the training time reaches this many seconds (None: no limit)
+    :param verbose: Print each row when > 0
+    """
+
+    def __init__(
+        self,
+        eval_env: VecEnv,
+        eval_freq: int,
+        n_eval_episodes: int,
+        curve_path: Path,
+        max_wall_s: Optional[float] = None,
+        verbose: int = 0,
+    ) -> None:
+        super().__init__(verbose)
+        if eval_freq <= 0 or n_eval_episodes <= 0:
+            raise ValueError(f"eval_freq and n_eval_episodes must be > 0, got {eval_freq} and {n_eval_episodes}")
+        self.eval_env = eval_env
+        self.eval_freq = eval_freq
+        self.n_eval_episodes = n_eval_episodes
+        self.curve_path = Path(curve_path)
+        self.max_wall_s = max_wall_s
+        self._start_wall = 0.0
+        self._start_cpu = 0.0
+        self._eval_wall = 0.0
+        self._eval_cpu = 0.0
+        self._next_eval = 0
+        self._last_eval_step = -1
+
+    def training_time(self) -> tuple[float, float]:
+        """
+        :return: Wall-clock and CPU seconds since training started, evaluations excluded
+        """
+        return (
+            time.perf_counter() - self._start_wall - self._eval_wall,
+            time.process_time() - self._start_cpu - self._eval_cpu,
+        )
+
+    def _on_training_start(self) -> None:
+        self.curve_path.parent.mkdir(parents=True, exist_ok=True)
+        with open(self.curve_path, "w", newline="") as file:
+            csv.writer(file).writerow(CURVE_COLUMNS)
+        self._start_wall, self._start_cpu = time.perf_counter(), time.process_time()
+        self._evaluate()
+
+    def _on_step(self) -> bool:
+        if self.num_timesteps >= self._next_eval:
+            self._evaluate()
+        return self.max_wall_s is None or self.training_time()[0] < self.max_wall_s
+
+    def _on_training_end(self) -> None:
+        if self.num_timesteps != self._last_eval_step:
+            self._evaluate()
+
+    def _evaluate(self) -> None:
+        wall_s, cpu_s = self.training_time()
+        start_wall, start_cpu = time.perf_counter(), time.process_time()
+        sync_envs_normalization(self.training_env, self.eval_env)
+        if getattr(self.model, "n_actors", 1) > 1:
+            results = self.model.evaluate_actors(self.eval_env, self.n_eval_episodes, select_best=False)  # type: ignore[attr-defined]
+            eval_mean, eval_std = max(results, key=lambda result: result[0])
+            actors_mean = float(np.mean([mean for mean, _ in results]))
+        else:
+            eval_mean, eval_std = evaluate_policy(self.model, self.eval_env, n_eval_episodes=self.n_eval_episodes, deterministic=True)  # type: ignore[misc]
+            actors_mean = float(eval_mean)
+        row = [self.num_timesteps, round(wall_s, 2), round(float(eval_mean), 2), round(float(eval_std), 2),
+               self.n_eval_episodes, round(actors_mean, 2), round(cpu_s, 2)]
+        with open(self.curve_path, "a", newline="") as file:
+            csv.writer(file).writerow(row)
+        if self.verbose > 0:
+            print(dict(zip(CURVE_COLUMNS, row)), flush=True)
+        self._last_eval_step = self.num_timesteps
+        self._next_eval = (self.num_timesteps // self.eval_freq + 1) * self.eval_freq
+        self._eval_wall += time.perf_counter() - start_wall
+        self._eval_cpu += time.process_time() - start_cpu

@@ -1,0 +1,335 @@
+"""
+Write ``benchmarks/RESULTS.md`` from the committed CSVs of :mod:`benchmarks.run`: per env a table
+(final evaluation, mean +/- std over seeds, IQM with a 95% stratified-bootstrap interval by
+``rliable``, env steps, training time), the thesis's and rl-zoo3's published figures beside ours,
+learning curves (mean +/- std over seeds) against env steps and against wall-clock as PNG, and the
+ablations. ``benchmarks/RESULTS_embeddings.md``, when it exists, is appended as it is::
+
+    python -m benchmarks.report [--results benchmarks/results] [--output benchmarks/RESULTS.md]
+"""
+
+import argparse
+import datetime
+import os
+from pathlib import Path
+from typing import Optional
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pandas as pd  # noqa: E402
+from arch.bootstrap import IIDBootstrap  # noqa: E402
+from rliable import metrics  # noqa: E402
+
+from benchmarks.suites import ABLATIONS, PENDULUM, SUITES, issue_budget, suite_of  # noqa: E402
+
+BENCHMARKS = Path(__file__).parent
+RESULTS = BENCHMARKS / "results"
+OUTPUT = BENCHMARKS / "RESULTS.md"
+EMBEDDINGS = BENCHMARKS / "RESULTS_embeddings.md"
+BOOTSTRAP_REPS = 2000
+ZOO = "rl-zoo3 benchmark.md"
+# Published figures (/work/shared/ANCHORS.md); "about" figures are read off the thesis's plots (+/- 100)
+PUBLISHED: dict[tuple[str, str], str] = {
+    ("Pendulum-v1", "td3"): f"-151.9 +/- 90.2 @ 20k ({ZOO})",
+    ("Pendulum-v1", "ddpg"): f"-152.1 +/- 94.3 @ 20k ({ZOO}); -151 (thesis 5.4, v0)",
+    ("Pendulum-v1", "sac"): f"-157.0 +/- 88.7 @ 20k ({ZOO})",
+    ("Pendulum-v1", "ppo"): f"-172.2 +/- 104.2 @ 100k ({ZOO}); -170 (thesis 5.4, v0)",
+    ("Pendulum-v1", "ars"): f"-212.5 +/- 160.4 @ 2M ({ZOO})",
+    ("Pendulum-v1", "nstep_pcac"): "about -250 @ 2M (thesis Fig. 13/17, v0)",
+    ("Pendulum-v1", "cmp_ss_pcac"): "about -270 @ 2M (thesis Fig. 14/17, v0)",
+    ("Pendulum-v1", "cmp_pcac"): "about -650 @ 2M (thesis Fig. 14, v0)",
+    ("Pendulum-v1", "pcac"): "about -430 @ 2M (thesis Fig. 17, v0)",
+    ("Pendulum-v1", "pssvf"): "about -600 @ 2M (thesis Fig. 2/17, v0)",
+    ("Pendulum-v1", "psvf"): "about -1,400 @ 2M (thesis Fig. 2/17, v0)",
+    ("HalfCheetah-v5", "td3"): f"9,656 +/- 970 @ 1M (v3, {ZOO})",
+    ("HalfCheetah-v5", "ddpg"): "10,269 (v2, thesis 5.4)",
+    ("HalfCheetah-v5", "sac"): f"9,535 +/- 100 @ 1M (v3, {ZOO})",
+    ("HalfCheetah-v5", "ppo"): f"5,819 +/- 664 @ 1M (v3, {ZOO}); 5,616 (v2, thesis 5.4)",
+    ("HalfCheetah-v5", "ars"): f"4,815 +/- 1,341 @ 12M (v3, {ZOO})",
+    ("HalfCheetah-v5", "nstep_pcac"): "about 2,600-3,300 @ 15M (thesis Fig. 13/17, v2)",
+    ("HalfCheetah-v5", "cmp_ss_pcac"): "about 2,900 @ 15M (thesis Fig. 17, v2)",
+    ("HalfCheetah-v5", "cmp_pcac"): "about 3,800 @ 15M (thesis Fig. 14, v2)",
+    ("HalfCheetah-v5", "pcac"): "about 2,500 @ 15M (thesis Fig. 17, v2)",
+    ("HalfCheetah-v5", "psvf"): "about 400-700 (thesis Fig. 2/17, v2)",
+}
+# What the thesis reports for each ablation (read off its plots, /work/shared/ANCHORS.md and thesis 5.1, 5.3)
+ABLATION_PUBLISHED = {
+    "ablation-nstep": "Thesis Fig. 13 (Pendulum-v0, 100 runs): n = 50 and n = 100 learn faster than State PCAC, "
+    "n = 25 (8 policies per rollout) gains nothing or loses.",
+    "ablation-actors": "Thesis Fig. 15 (Pendulum-v0): returns rise and their spread shrinks with the number of actors, "
+    "8-16 actors about -200 (best actor); Fig. 16: the mean over actors does not improve.",
+}
+
+
+def load_summary(results: Path) -> pd.DataFrame:
+    """
+    :param results: Results folder
+    :return: One row per (env, algo, seed): its longest run (the latest of equally long ones)
+    """
+    summary = pd.read_csv(results / "summary.csv")
+    summary["order"] = np.arange(len(summary))
+    summary = summary.sort_values(["env_steps", "order"], kind="stable")
+    return summary.drop_duplicates(["env", "algo", "seed"], keep="last").sort_values(["env", "algo", "seed"])
+
+
+def load_curves(results: Path, env: str, algo: str, seeds: list[int]) -> list[pd.DataFrame]:
+    """
+    :param results: Results folder
+    :param env: Environment id
+    :param algo: Run label
+    :param seeds: Seeds
+    :return: The learning curve of each seed (those whose CSV exists)
+    """
+    paths = [results / env / algo / f"seed{seed}.csv" for seed in seeds]
+    return [pd.read_csv(path) for path in paths if path.exists()]
+
+
+def iqm_interval(scores: np.ndarray) -> tuple[float, float, float]:
+    """
+    The IQM of ``rliable`` and its 95% percentile-bootstrap interval over seeds, which is what
+    ``rliable``'s stratified bootstrap reduces to for one task. The bootstrap is ``arch``'s, on which
+    ``rliable`` builds, called directly with a fixed seed: ``rliable`` 1.2's ``get_interval_estimates``
+    passes ``random_state`` to ``arch`` 8, which renamed it (and ``arch`` 7 does not import under pandas 3).
+
+    :param scores: Final evaluation returns, one per seed
+    :return: IQM, lower and upper bound of its interval
+    """
+    point = float(metrics.aggregate_iqm(scores))
+    if len(scores) < 2:
+        return point, point, point
+    bootstrap = IIDBootstrap(scores, seed=0)
+    interval = bootstrap.conf_int(lambda x: np.array([metrics.aggregate_iqm(x)]), reps=BOOTSTRAP_REPS, method="percentile", size=0.95)
+    return point, float(interval[0, 0]), float(interval[1, 0])
+
+
+def seed_list(seeds: list[int]) -> str:
+    """:return: ``0-4`` for consecutive seeds, else ``0,2,5``"""
+    if seeds == list(range(seeds[0], seeds[0] + len(seeds))) and len(seeds) > 2:
+        return f"{seeds[0]}-{seeds[-1]}"
+    return ",".join(map(str, seeds))
+
+
+def steps_text(steps: float) -> str:
+    """:return: ``20k``, ``1M``, ``1.5M``"""
+    if steps >= 1e6:
+        return f"{steps / 1e6:.3g}M"
+    return f"{steps / 1e3:.3g}k" if steps >= 1e3 else f"{steps:.0f}"
+
+
+def table(results: Path, summary: pd.DataFrame, env: str, algos: list[str], actors: bool = False) -> str:
+    """
+    :param results: Results folder
+    :param summary: Output of :func:`load_summary`
+    :param env: Environment id
+    :param algos: Run labels, in table order
+    :param actors: Add the mean over actors (multi-actor runs)
+    :return: A markdown table, one line per run label
+    """
+    header = ["algo", "seeds", "env steps", "issue budget", "evaluations", "final eval, mean +/- std over seeds", "IQM [95% CI]"]
+    header += ["mean over actors"] if actors else []
+    header += ["train wall s", "train CPU s", "dates", "published"]
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for algo in algos:
+        rows = summary[(summary.env == env) & (summary.algo == algo)]
+        seeds = sorted(rows.seed.tolist())
+        scores = rows.eval_mean.to_numpy(dtype=float)
+        curves = load_curves(results, env, algo, seeds)
+        budget = issue_budget(env, algo)
+        steps = float(rows.env_steps.median())
+        spec = next((spec for specs in SUITES.values() for spec in specs if spec.env == env and spec.name == algo), None)
+        if spec is not None and spec.match_wall:
+            budget_text = "wall-clock of the PCVF runs"
+        elif budget is None:
+            budget_text = "-"
+        else:
+            budget_text = steps_text(budget) + (" (**shorter run**)" if rows.env_steps.min() < budget else "")
+        iqm, low, high = iqm_interval(scores)
+        evaluations = f"{min(len(curve) for curve in curves)} x {int(rows.eval_episodes.min())} ep" if curves else "-"
+        cells = [f"`{algo}`", seed_list(seeds), steps_text(steps), budget_text, evaluations, f"{scores.mean():.1f} +/- {scores.std():.1f}",
+                 f"{iqm:.1f} [{low:.1f}, {high:.1f}]"]  # fmt: skip
+        if actors:
+            over_actors = np.array([curve.actors_mean.iloc[-1] for curve in curves])
+            cells.append(f"{over_actors.mean():.1f} +/- {over_actors.std():.1f}")
+        cpu = np.mean([curve.cpu_s.iloc[-1] for curve in curves]) if curves else float("nan")
+        dates = sorted(set(rows.date))
+        cells += [f"{rows.wall_s.mean():.0f}", f"{cpu:.0f}", dates[0] if len(dates) == 1 else f"{dates[0]}..{dates[-1]}"]
+        # Variants with their own hyperparameters (ablations) have no published figure of their own
+        published = PUBLISHED.get((env, spec.key if spec else algo), "-") if spec is None or not spec.params else "-"
+        cells.append(published)
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def commands(summary: pd.DataFrame, env: str, algos: list[str]) -> str:
+    """
+    :param summary: Output of :func:`load_summary`
+    :param env: Environment id
+    :param algos: Run labels
+    :return: The runner commands that reproduce the runs, as a markdown list
+    """
+    lines = []
+    for algo in algos:
+        rows = summary[(summary.env == env) & (summary.algo == algo)]
+        suite, budget = suite_of(env, algo), issue_budget(env, algo)
+        if suite is None:
+            lines.append(f"- `{algo}`: not a run of any set in `benchmarks/suites.py`")
+            continue
+        command = f"python -m benchmarks.run --suite {suite} --algos {algo} --seeds {' '.join(map(str, sorted(rows.seed)))}"
+        spec = next(spec for spec in SUITES[suite] if spec.env == env and spec.name == algo)
+        if budget is not None and rows.env_steps.min() < budget and not spec.match_wall:
+            command += f" --timesteps {int(rows.env_steps.min())}"
+        lines.append(f"- `{command}`")
+    return "\n".join(lines)
+
+
+def mean_curve(curves: list[pd.DataFrame], x: str, column: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """
+    Align the seeds' curves by evaluation index (the schedule is the same), cut to the shortest.
+
+    :param curves: Learning curves of the seeds
+    :param x: ``env_steps`` or ``wall_s``
+    :param column: The return column
+    :return: Mean x, mean and std over seeds of the return
+    """
+    length = min(len(curve) for curve in curves)
+    xs = np.stack([curve[x].to_numpy(dtype=float)[:length] for curve in curves])
+    ys = np.stack([curve[column].to_numpy(dtype=float)[:length] for curve in curves])
+    return xs.mean(axis=0), ys.mean(axis=0), ys.std(axis=0)
+
+
+def plot(results: Path, summary: pd.DataFrame, env: str, algos: list[str], x: str, path: Path, title: str) -> None:
+    """
+    Plot each run label's mean +/- std over seeds of the evaluation return.
+
+    :param results: Results folder
+    :param summary: Output of :func:`load_summary`
+    :param env: Environment id
+    :param algos: Run labels
+    :param x: ``env_steps`` or ``wall_s``
+    :param path: PNG file
+    :param title: Plot title
+    """
+    figure, axis = plt.subplots(figsize=(8, 5))
+    ends = []
+    for algo in algos:
+        seeds = sorted(summary[(summary.env == env) & (summary.algo == algo)].seed.tolist())
+        curves = load_curves(results, env, algo, seeds)
+        if not curves:
+            continue
+        xs, mean, std = mean_curve(curves, x, "eval_mean")
+        ends.append(xs[-1])
+        axis.plot(xs, mean, label=f"{algo} ({len(curves)} seeds)")
+        axis.fill_between(xs, mean - std, mean + std, alpha=0.2)
+    # Budgets from 20k to 2M steps: a log axis (the evaluation at step 0 drops out of it)
+    if ends and max(ends) > 20 * min(ends):
+        axis.set_xscale("log")
+    axis.set_xlabel("env steps" if x == "env_steps" else "training wall-clock (s, evaluations excluded)")
+    axis.set_ylabel("evaluation return (deterministic, mean +/- std over seeds)")
+    axis.set_title(title)
+    axis.grid(alpha=0.3)
+    axis.legend(fontsize=8)
+    figure.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    figure.savefig(path, dpi=100)
+    plt.close(figure)
+
+
+def wall_ratio(summary: pd.DataFrame, env: str) -> Optional[str]:
+    """
+    :param summary: Output of :func:`load_summary`
+    :param env: Environment id
+    :return: The best PCVF run label's mean return over TD3's (both in the ``halfcheetah`` set), if both ran
+    """
+    rows = summary[summary.env == env]
+    means = rows.groupby("algo").eval_mean.mean()
+    pcvf = [spec.name for spec in SUITES["halfcheetah"] if spec.env == env and not spec.match_wall and spec.name in means]
+    if "td3" not in means or not pcvf:
+        return None
+    best = max(pcvf, key=lambda algo: means[algo])
+    return (
+        f"At equal training wall-clock, best PCVF run (`{best}`, {means[best]:.1f}) over TD3 ({means['td3']:.1f}): "
+        f"**{means[best] / means['td3']:.2f}**."
+    )
+
+
+def section(results: Path, summary: pd.DataFrame, env: str, algos: list[str], name: str, output: Path, actors: bool = False) -> str:
+    """
+    :param results: Results folder
+    :param summary: Output of :func:`load_summary`
+    :param env: Environment id
+    :param algos: Run labels
+    :param name: File-name stem of the plots
+    :param output: The markdown file (plots are linked relative to it)
+    :param actors: Add the mean over actors to the table
+    :return: The table and the two plots, in markdown
+    """
+    parts = [table(results, summary, env, algos, actors), "Commands:\n\n" + commands(summary, env, algos)]
+    for x, what in (("env_steps", "env steps"), ("wall_s", "wall-clock")):
+        path = results / "plots" / f"{name}_{x}.png"
+        title = f"{env}, {name} against {what}" if name != env else f"{env} against {what}"
+        plot(results, summary, env, algos, x, path, title)
+        parts.append(f"![{title}]({os.path.relpath(path, output.parent)})")
+    return "\n\n".join(parts)
+
+
+def report(results: Path, output: Path, embeddings: Path) -> str:
+    """
+    :param results: Results folder
+    :param output: The markdown file to write
+    :param embeddings: Markdown appended as it is, when it exists
+    :return: The markdown written
+    """
+    summary = load_summary(results)
+    dates = sorted(set(summary.date))
+    parts = [
+        "# Benchmarks: PCVF against the zoo baselines",
+        f"Generated by `python -m benchmarks.report` on {datetime.date.today().isoformat()} from "
+        f"`benchmarks/results/summary.csv` and the learning curves `benchmarks/results/<env>/<algo>/seed<k>.csv`, "
+        f"written by `python -m benchmarks.run --suite <set>` (run sets: {', '.join(f'`{name}`' for name in SUITES)}; "
+        f"budgets and seed counts in `benchmarks/suites.py`). Runs dated {dates[0]}..{dates[-1]}.",
+        "Each run trains through the zoo front end with its shipped hyperparameters (`sb3_pcvf/hyperparams/`, "
+        "the zoo's files for the zoo's keys on Pendulum) and one torch thread, and is evaluated deterministically "
+        "at step 0, at evenly spaced env steps and at the end (*evaluations*: how many, times the episodes of "
+        "each), on full-length episodes (HalfCheetah trains on 300-step rollouts and is evaluated on 1000). *final eval*: the last "
+        "evaluation of each seed; *train wall s* / *train CPU s*: the training process's own time with the "
+        "evaluations left out, on 2 CPU cores shared with other jobs (CPU below wall means the process waited "
+        "for a core). A run whose env steps fall short of the issue's budget is marked **shorter run**. "
+        "Published figures are quoted from `/work/shared/ANCHORS.md` with their sources; the thesis used "
+        "Pendulum-v0 and HalfCheetah-v2, the zoo HalfCheetah-v3.",
+    ]
+    envs = sorted(set(summary.env), key=lambda env: (env != PENDULUM, env))
+    for env in envs:
+        algos = [algo for algo in sorted(set(summary[summary.env == env].algo)) if suite_of(env, algo) not in ABLATIONS]
+        if algos:
+            parts += [f"## {env}", section(results, summary, env, algos, env, output)]
+            ratio = wall_ratio(summary, env)
+            if ratio:
+                parts.append(ratio)
+    for suite in ABLATIONS:
+        env = SUITES[suite][0].env
+        labels = [spec.name for spec in SUITES[suite] if spec.name in set(summary[summary.env == env].algo)]
+        if labels:
+            parts += [f"## Ablation `{suite}` ({env})", ABLATION_PUBLISHED[suite],
+                      section(results, summary, env, labels, suite, output, actors=suite == "ablation-actors")]  # fmt: skip
+    if embeddings.exists():
+        parts.append(embeddings.read_text().strip())
+    text = "\n\n".join(parts) + "\n"
+    output.write_text(text)
+    return text
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--results", type=Path, default=RESULTS, help="results folder of benchmarks.run")
+    parser.add_argument("--output", type=Path, default=OUTPUT, help="markdown file to write")
+    parser.add_argument("--embeddings", type=Path, default=EMBEDDINGS, help="markdown appended as it is, if it exists")
+    args = parser.parse_args()
+    report(args.results, args.output, args.embeddings)
+    print(f"wrote {args.output}")
+
+
+if __name__ == "__main__":
+    main()

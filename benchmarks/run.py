@@ -1,0 +1,298 @@
+"""
+Resumable benchmark runner: each (env, algorithm, seed) of a named run set (:mod:`benchmarks.suites`)
+trains in its own subprocess through the zoo front end (:mod:`benchmarks.zoo_train`), evaluated
+deterministically on a fixed schedule in env steps (at step 0, every ``budget // --n-evals`` steps,
+at the end) on full-length episodes::
+
+    python -m benchmarks.run --suite pendulum-baselines --seeds 0 1 2 3 4
+    python -m benchmarks.run --suite pendulum-pcvf --algos pcac nstep_pcac --timesteps 200000
+    python -m benchmarks.run --suite halfcheetah --algos td3 ppo --max-wall 3600
+
+Each run writes its learning curve to ``<results>/<env>/<label>/seed<k>.csv`` (``env_steps, wall_s,
+eval_mean, eval_std, eval_episodes, actors_mean, cpu_s``; times are the training process's own,
+evaluations excluded) and, once finished, one row to ``<results>/summary.csv`` (``env, algo, seed,
+env_steps, wall_s, eval_mean, eval_std, eval_episodes, date``: the final evaluation).
+
+Finished runs (a summary row that reached the budget, or the training-time limit) are skipped. A
+run stopped mid-way restarts from scratch the next time: its zoo logs (``<logs>/<env>/<label>/seed<k>/``)
+are wiped, and results are written only when it finishes, each file replaced atomically. Stopping
+the runner (Ctrl-C, SIGTERM) stops its training processes.
+"""
+
+import argparse
+import csv
+import datetime
+import io
+import os
+import shutil
+import signal
+import statistics
+import subprocess
+import sys
+import threading
+from concurrent.futures import ThreadPoolExecutor, as_completed
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Optional
+
+from benchmarks.evaluation import CURVE_COLUMNS
+from benchmarks.suites import SUITES, Spec
+
+REPO = Path(__file__).resolve().parents[1]
+RESULTS = REPO / "benchmarks" / "results"
+LOGS = REPO / "logs" / "benchmarks"
+SUMMARY_COLUMNS = ["env", "algo", "seed", "env_steps", "wall_s", "eval_mean", "eval_std", "eval_episodes", "date"]
+MAX_WORKERS = 2
+
+
+@dataclass(frozen=True)
+class Run:
+    """
+    :param spec: What to train
+    :param seed: Seed
+    :param budget: Env steps
+    :param eval_freq: Evaluation period in env steps
+    :param eval_episodes: Deterministic episodes per evaluation
+    :param max_wall_s: Training-time limit in seconds (None: none)
+    :param extra_params: Hyperparameters added to the spec's (``name:value`` strings)
+    """
+
+    spec: Spec
+    seed: int
+    budget: int
+    eval_freq: int
+    eval_episodes: int
+    max_wall_s: Optional[float] = None
+    extra_params: tuple[str, ...] = ()
+
+    def command(self, curve: Path, log_folder: Path) -> list[str]:
+        """
+        :param curve: Learning-curve CSV the training process writes
+        :param log_folder: The zoo's log folder
+        :return: The training command
+        """
+        command = [sys.executable, "-m", "benchmarks.zoo_train", "--curve", str(curve)]
+        if self.max_wall_s is not None:
+            command += ["--max-wall", str(self.max_wall_s)]
+        command += [
+            "--algo", self.spec.key, "--env", self.spec.env, "-n", str(self.budget), "--seed", str(self.seed),
+            "--eval-freq", str(self.eval_freq), "--eval-episodes", str(self.eval_episodes),
+            "-f", str(log_folder), "--num-threads", "1",
+        ]  # fmt: skip
+        params = [f"{name}:{value}" for name, value in self.spec.params.items()] + list(self.extra_params)
+        return command + (["-params", *params] if params else [])
+
+    def is_done(self, rows: list[dict[str, str]]) -> bool:
+        """
+        :param rows: Rows of ``summary.csv``
+        :return: Whether a row of this run reached the budget (or the training-time limit)
+        """
+        for row in rows:
+            if (row["env"], row["algo"], int(row["seed"])) == (self.spec.env, self.spec.name, self.seed):
+                if int(row["env_steps"]) >= self.budget:
+                    return True
+                if self.max_wall_s is not None and float(row["wall_s"]) >= 0.99 * self.max_wall_s:
+                    return True
+        return False
+
+
+def read_csv(path: Path) -> list[dict[str, str]]:
+    """
+    :param path: A CSV file
+    :return: Its rows (none if the file does not exist)
+    """
+    if not path.exists():
+        return []
+    with open(path, newline="") as file:
+        return list(csv.DictReader(file))
+
+
+def write_atomically(path: Path, text: str) -> None:
+    """
+    Replace ``path`` by ``text`` in one step (a stopped writer leaves the old file or the new one).
+
+    :param path: Destination
+    :param text: Content
+    """
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(f".{path.name}.tmp")
+    tmp.write_text(text)
+    os.replace(tmp, path)
+
+
+def append_summary(path: Path, row: dict[str, object]) -> None:
+    """
+    Add one row to ``summary.csv``, rewriting it atomically.
+
+    :param path: The summary file
+    :param row: The row (``SUMMARY_COLUMNS``)
+    """
+    buffer = io.StringIO()
+    writer = csv.DictWriter(buffer, fieldnames=SUMMARY_COLUMNS, lineterminator="\n")
+    writer.writeheader()
+    writer.writerows([*read_csv(path), row])
+    write_atomically(path, buffer.getvalue())
+
+
+def matched_wall(spec: Spec, rows: list[dict[str, str]]) -> Optional[float]:
+    """
+    :param spec: A ``match_wall`` spec
+    :param rows: Rows of ``summary.csv``
+    :return: The median training time of the finished PCVF runs of its suite on its env, or None
+    """
+    suite = next(specs for specs in SUITES.values() if spec in specs)
+    peers = {other.name for other in suite if other.env == spec.env and not other.match_wall}
+    walls = [float(row["wall_s"]) for row in rows if row["env"] == spec.env and row["algo"] in peers]
+    return statistics.median(walls) if walls else None
+
+
+class Runner:
+    """
+    Trains runs in subprocesses, at most ``workers`` at a time, and records their results.
+
+    :param results: Results folder
+    :param logs: Folder of the zoo's logs
+    :param workers: Parallel training processes (1 or 2)
+    """
+
+    def __init__(self, results: Path, logs: Path, workers: int = 1) -> None:
+        if not 1 <= workers <= MAX_WORKERS:
+            raise ValueError(f"workers must be in [1, {MAX_WORKERS}], got {workers}")
+        self.results = results
+        self.logs = logs
+        self.workers = workers
+        self.summary = results / "summary.csv"
+        self._processes: set[subprocess.Popen] = set()
+        self._lock = threading.Lock()
+
+    def curve_path(self, run: Run) -> Path:
+        """:return: The committed learning curve of ``run``"""
+        return self.results / run.spec.env / run.spec.name / f"seed{run.seed}.csv"
+
+    def log_folder(self, run: Run) -> Path:
+        """:return: The zoo's log folder of ``run`` (its training log and curve while it trains)"""
+        return self.logs / run.spec.env / run.spec.name / f"seed{run.seed}"
+
+    def train(self, run: Run) -> dict[str, object]:
+        """
+        Train one run from scratch in a subprocess and publish its curve.
+
+        :param run: The run
+        :return: Its summary row
+        """
+        log_folder = self.log_folder(run)
+        shutil.rmtree(log_folder, ignore_errors=True)
+        log_folder.mkdir(parents=True)
+        curve = log_folder / "curve.csv"
+        env = {**os.environ, "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
+        with open(log_folder / "train.log", "w") as log:
+            process = subprocess.Popen(run.command(curve, log_folder), stdout=log, stderr=subprocess.STDOUT, cwd=REPO, env=env)
+            with self._lock:
+                self._processes.add(process)
+            returncode = process.wait()
+            with self._lock:
+                self._processes.discard(process)
+        if returncode != 0:
+            raise RuntimeError(f"{run.spec.name} seed {run.seed} on {run.spec.env} exited with {returncode}; see {log.name}")
+        rows = read_csv(curve)
+        write_atomically(self.curve_path(run), curve.read_text())
+        final = rows[-1]
+        return dict(
+            env=run.spec.env,
+            algo=run.spec.name,
+            seed=run.seed,
+            **{column: final[column] for column in ("env_steps", "wall_s", "eval_mean", "eval_std", "eval_episodes")},
+            date=datetime.date.today().isoformat(),
+        )
+
+    def run_all(self, runs: list[Run]) -> int:
+        """
+        Train the unfinished runs; stopping the runner stops its training processes.
+
+        :param runs: Runs to do (finished ones are skipped)
+        :return: Number of failed runs
+        """
+        done = read_csv(self.summary)
+        todo = [run for run in runs if not run.is_done(done)]
+        print(f"{len(runs) - len(todo)} of {len(runs)} runs already finished, {len(todo)} to train", flush=True)
+        failures = 0
+        previous = signal.signal(signal.SIGTERM, _raise_interrupt)
+        executor = ThreadPoolExecutor(self.workers)
+        try:
+            futures = {executor.submit(self.train, run): run for run in todo}
+            for future in as_completed(futures):
+                try:
+                    row = future.result()
+                except RuntimeError as error:
+                    failures += 1
+                    print(f"FAILED: {error}", flush=True)
+                    continue
+                append_summary(self.summary, row)
+                print(", ".join(f"{name}={value}" for name, value in row.items()), flush=True)
+        finally:
+            executor.shutdown(wait=False, cancel_futures=True)
+            with self._lock:
+                for process in self._processes:
+                    process.terminate()
+            signal.signal(signal.SIGTERM, previous)
+        return failures
+
+
+def _raise_interrupt(signum: int, frame: object) -> None:
+    raise KeyboardInterrupt
+
+
+def plan(args: argparse.Namespace, summary_rows: list[dict[str, str]]) -> list[Run]:
+    """
+    :param args: Parsed command line
+    :param summary_rows: Rows of ``summary.csv``
+    :return: The runs the command line asks for
+    """
+    specs = [spec for spec in SUITES[args.suite] if not args.algos or spec.name in args.algos or spec.key in args.algos]
+    runs = []
+    for spec in specs:
+        budget = args.timesteps or spec.budget
+        eval_freq = args.eval_freq or (spec.eval_freq if spec.eval_freq and not args.timesteps else max(budget // args.n_evals, 1))
+        max_wall = args.max_wall if args.max_wall is not None else (matched_wall(spec, summary_rows) if spec.match_wall else None)
+        if spec.match_wall and max_wall is None:
+            print(f"skipping {spec.name} on {spec.env}: no finished PCVF run to match its wall-clock (or pass --max-wall)")
+            continue
+        seeds = args.seeds if args.seeds is not None else range(spec.seeds)
+        runs += [Run(spec, seed, budget, eval_freq, args.eval_episodes, max_wall, tuple(args.params)) for seed in seeds]
+    return runs
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--suite", required=True, choices=sorted(SUITES), help="named run set")
+    parser.add_argument("--algos", nargs="+", default=None, help="only these keys or labels of the suite")
+    parser.add_argument("--seeds", type=int, nargs="+", default=None, help="default: 0 .. the issue's seed count - 1")
+    parser.add_argument("--timesteps", type=int, default=None, help="budget in env steps (default: the issue's)")
+    parser.add_argument("--eval-episodes", type=int, default=10, help="deterministic episodes per evaluation")
+    parser.add_argument("--n-evals", type=int, default=20, help="evaluations per run (besides step 0)")
+    parser.add_argument("--eval-freq", type=int, default=None, help="evaluation period in env steps (overrides --n-evals)")
+    parser.add_argument("--max-wall", type=float, default=None, help="training-time limit in seconds for every run")
+    parser.add_argument("--params", nargs="+", default=[], help="extra hyperparameters name:value (the zoo's -params)")
+    parser.add_argument("--workers", type=int, default=1, choices=range(1, MAX_WORKERS + 1), help="parallel training processes")
+    parser.add_argument("--results", type=Path, default=RESULTS, help="results folder")
+    parser.add_argument("--logs", type=Path, default=LOGS, help="folder of the zoo's logs (not committed)")
+    parser.add_argument("--dry-run", action="store_true", help="print the commands of the unfinished runs")
+    args = parser.parse_args()
+    for name in ("timesteps", "n_evals", "eval_freq", "eval_episodes"):
+        if getattr(args, name) is not None and getattr(args, name) <= 0:
+            parser.error(f"--{name.replace('_', '-')} must be > 0")
+
+    runner = Runner(args.results.resolve(), args.logs.resolve(), args.workers)
+    summary_rows = read_csv(runner.summary)
+    runs = plan(args, summary_rows)
+    if args.dry_run:
+        for run in runs:
+            if not run.is_done(summary_rows):
+                log_folder = runner.log_folder(run)
+                print(" ".join(run.command(log_folder / "curve.csv", log_folder)))
+        return
+    sys.exit(1 if runner.run_all(runs) else 0)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,90 @@
+"""
+The named run sets of the benchmark (issue 5, item 3), each entry at the budget the issue asks for.
+
+A :class:`Spec` is one (env, algorithm key, options) with its budget; its ``label`` names the result
+folder ``benchmarks/results/<env>/<label>/`` and the row's ``algo`` column in ``summary.csv``.
+"""
+
+from dataclasses import dataclass, field
+from typing import Optional
+
+PENDULUM = "Pendulum-v1"
+HALFCHEETAH = "HalfCheetah-v5"
+PCVF_KEYS = ("pcac", "ss_pcac", "sa_pcac", "nstep_pcac", "cmp_pcac", "cmp_ss_pcac", "pssvf", "psvf", "pavf")
+# The thesis's best variants (Figures 13, 14, 17): defaults of the 2M-step and HalfCheetah sets
+PENDULUM_BEST = ("nstep_pcac", "cmp_ss_pcac", "pcac")
+HALFCHEETAH_BEST = ("cmp_pcac", "nstep_pcac", "cmp_ss_pcac")
+
+
+@dataclass(frozen=True)
+class Spec:
+    """
+    :param env: Environment id
+    :param key: Algorithm key of the zoo front end
+    :param budget: Env steps (the issue's budget)
+    :param label: Name of the run in the results (default: ``key``)
+    :param params: Hyperparameters overriding the yml entry (the zoo's ``-params``), as ``name: value`` strings
+    :param seeds: Number of seeds the issue asks for (seeds ``0 .. seeds - 1``)
+    :param eval_freq: Evaluation period in env steps (default: ``budget // n_evals`` of the runner)
+    :param match_wall: Limit the training time to that of the PCVF runs on the same env
+    """
+
+    env: str
+    key: str
+    budget: int
+    label: str = ""
+    params: dict[str, str] = field(default_factory=dict)
+    seeds: int = 5
+    eval_freq: Optional[int] = None
+    match_wall: bool = False
+
+    @property
+    def name(self) -> str:
+        """:return: The label, or the key when there is none"""
+        return self.label or self.key
+
+
+ZOO_PENDULUM_BUDGETS = {"td3": 20_000, "ddpg": 20_000, "sac": 20_000, "ppo": 100_000, "ars": 2_000_000}
+
+SUITES: dict[str, list[Spec]] = {
+    "pendulum-pcvf": [Spec(PENDULUM, key, 1_000_000) for key in PCVF_KEYS],
+    "pendulum-best": [Spec(PENDULUM, key, 2_000_000, label=f"{key}-2M") for key in PENDULUM_BEST],
+    "pendulum-baselines": [Spec(PENDULUM, key, budget) for key, budget in ZOO_PENDULUM_BUDGETS.items()],
+    "halfcheetah": [
+        *(Spec(HALFCHEETAH, key, 3_000_000, seeds=3) for key in HALFCHEETAH_BEST),
+        # As long as the PCVF runs train (wall-clock), evaluated as often as them in env steps
+        *(Spec(HALFCHEETAH, key, 3_000_000, seeds=3, eval_freq=25_000, match_wall=True) for key in ("td3", "ppo")),
+    ],
+    "ablation-nstep": [
+        Spec(PENDULUM, "nstep_pcac", 1_000_000, label=f"nstep_pcac-n{n}", params={"n_steps": str(n)}) for n in (25, 50, 100, 200)
+    ],
+    "ablation-actors": [
+        Spec(PENDULUM, "pcac", 1_000_000, label=f"pcac-actors{n}", params={"n_actors": str(n)}) for n in (1, 2, 4, 8, 16)
+    ],
+}
+ABLATIONS = ("ablation-nstep", "ablation-actors")
+
+
+def issue_budget(env: str, label: str) -> Optional[int]:
+    """
+    :param env: Environment id
+    :param label: Run label
+    :return: The issue's budget in env steps for that run, or None if no suite has it
+    """
+    for specs in SUITES.values():
+        for spec in specs:
+            if spec.env == env and spec.name == label:
+                return spec.budget
+    return None
+
+
+def suite_of(env: str, label: str) -> Optional[str]:
+    """
+    :param env: Environment id
+    :param label: Run label
+    :return: The name of the suite that holds the run, or None
+    """
+    for suite, specs in SUITES.items():
+        if any(spec.env == env and spec.name == label for spec in specs):
+            return suite
+    return None

@@ -1,0 +1,197 @@
+"""The benchmark runner, its evaluation callback and the report generator, on tiny runs and fake CSVs."""
+
+import csv
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+pytest.importorskip("rl_zoo3", reason="the zoo extra is not installed: pip install -e .[zoo]")
+pytest.importorskip("rliable", reason="the bench extra is not installed: pip install -e .[bench]")
+
+from benchmarks import report  # noqa: E402
+from benchmarks.evaluation import CURVE_COLUMNS, TimedEvalCallback  # noqa: E402
+from benchmarks.run import SUMMARY_COLUMNS, Run, append_summary, matched_wall, read_csv  # noqa: E402
+from benchmarks.suites import SUITES, Spec  # noqa: E402
+
+ROOT = Path(__file__).resolve().parent.parent
+# Tiny networks and few gradient steps: the runner, not the learning, is under test
+TINY = ["policy_kwargs:dict(net_arch=dict(pi=[8],vf=[16]))", "embedding_kwargs:dict(n_probes=4)", "critic_steps:1", "actor_steps:1"]
+
+
+def runner_command(tmp_path: Path, timesteps: int, *extra: str) -> list[str]:
+    return [
+        sys.executable, "-m", "benchmarks.run", "--suite", "pendulum-pcvf", "--algos", "pcac", "--seeds", "0",
+        "--timesteps", str(timesteps), "--n-evals", "2", "--eval-episodes", "2",
+        "--results", str(tmp_path / "results"), "--logs", str(tmp_path / "logs"), *extra, "--params", *TINY,
+    ]  # fmt: skip
+
+
+def run_runner(tmp_path: Path, timesteps: int = 400) -> str:
+    result = subprocess.run(runner_command(tmp_path, timesteps), cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stdout + result.stderr
+    return result.stdout
+
+
+def test_tiny_run_writes_curve_and_summary_then_is_skipped(tmp_path):
+    out = run_runner(tmp_path)
+    assert "0 of 1 runs already finished" in out
+    summary = read_csv(tmp_path / "results" / "summary.csv")
+    assert len(summary) == 1 and list(summary[0]) == SUMMARY_COLUMNS
+    row = summary[0]
+    assert (row["env"], row["algo"], row["seed"], row["env_steps"], row["eval_episodes"]) == ("Pendulum-v1", "pcac", "0", "400", "2")
+    assert float(row["wall_s"]) >= 0 and float(row["eval_mean"]) < 0
+    curve = read_csv(tmp_path / "results" / "Pendulum-v1" / "pcac" / "seed0.csv")
+    assert list(curve[0]) == CURVE_COLUMNS
+    # step 0, then every 400 // 2 = 200 steps; the last row is the summary's
+    assert [int(r["env_steps"]) for r in curve] == [0, 200, 400]
+    assert [float(r["wall_s"]) for r in curve] == sorted(float(r["wall_s"]) for r in curve)
+    assert curve[-1]["eval_mean"] == row["eval_mean"]
+
+    out = run_runner(tmp_path)
+    assert "1 of 1 runs already finished, 0 to train" in out
+    assert len(read_csv(tmp_path / "results" / "summary.csv")) == 1
+    # A longer budget is not finished yet: it trains again and adds a row
+    run_runner(tmp_path, timesteps=600)
+    assert [r["env_steps"] for r in read_csv(tmp_path / "results" / "summary.csv")] == ["400", "600"]
+
+
+def test_stopped_runner_stops_its_run_and_records_nothing(tmp_path):
+    process = subprocess.Popen(runner_command(tmp_path, 10_000_000, "--eval-freq", "200"), cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    curve = tmp_path / "logs" / "Pendulum-v1" / "pcac" / "seed0" / "curve.csv"
+    try:
+        deadline = time.time() + 240
+        while not (curve.exists() and len(curve.read_text().splitlines()) > 2):
+            assert time.time() < deadline and process.poll() is None, "the run did not start evaluating"
+            time.sleep(0.5)
+    finally:
+        process.send_signal(signal.SIGTERM)
+        process.wait(timeout=60)
+    time.sleep(2)
+    size = curve.stat().st_size
+    time.sleep(3)
+    assert curve.stat().st_size == size, "the training process kept running"
+    assert not (tmp_path / "results" / "summary.csv").exists()
+    assert not (tmp_path / "results" / "Pendulum-v1" / "pcac" / "seed0.csv").exists()
+    # The next start wipes the stale logs and trains from scratch
+    run_runner(tmp_path)
+    assert [int(r["env_steps"]) for r in read_csv(curve)] == [0, 200, 400]
+
+
+def test_summary_append_keeps_whole_rows(tmp_path):
+    path = tmp_path / "summary.csv"
+    row = dict(env="Pendulum-v1", algo="td3", seed=0, env_steps=20000, wall_s=1.5, eval_mean=-150.0, eval_std=80.0, eval_episodes=10, date="2026-01-01")
+    append_summary(path, row)
+    append_summary(path, {**row, "seed": 1})
+    lines = path.read_text().splitlines()
+    assert lines[0] == ",".join(SUMMARY_COLUMNS) and len(lines) == 3
+    assert not list(tmp_path.glob(".*.tmp"))
+
+
+def test_is_done_and_matched_wall():
+    spec = Spec("Pendulum-v1", "td3", 20_000)
+    run = Run(spec, seed=0, budget=20_000, eval_freq=1000, eval_episodes=10)
+    row = dict(env="Pendulum-v1", algo="td3", seed="0", env_steps="20000", wall_s="100")
+    assert run.is_done([row]) and not run.is_done([{**row, "env_steps": "5000"}]) and not run.is_done([{**row, "seed": "1"}])
+    walled = Run(spec, seed=0, budget=20_000, eval_freq=1000, eval_episodes=10, max_wall_s=100.0)
+    assert walled.is_done([{**row, "env_steps": "5000"}])
+    td3 = next(spec for spec in SUITES["halfcheetah"] if spec.key == "td3")
+    rows = [dict(env="HalfCheetah-v5", algo=algo, wall_s=wall) for algo, wall in (("cmp_pcac", "100"), ("nstep_pcac", "300"), ("td3", "9"))]
+    assert matched_wall(td3, rows) == 200.0 and matched_wall(td3, []) is None
+    assert "-params" in run.command(Path("c.csv"), Path("logs")) or not spec.params
+
+
+@pytest.mark.parametrize("n_actors", [1, 2])
+def test_callback_evaluates_on_schedule_and_every_actor(tmp_path, n_actors):
+    from stable_baselines3.common.env_util import make_vec_env
+
+    from sb3_pcvf import PCAC
+
+    model = PCAC(
+        "MlpPolicy", "Pendulum-v1", n_actors=n_actors, embedding_kwargs=dict(n_probes=4),
+        policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16])), critic_steps=1, actor_steps=1, seed=0,
+    )  # fmt: skip
+    curve = tmp_path / "curve.csv"
+    callback = TimedEvalCallback(make_vec_env("Pendulum-v1", seed=1), eval_freq=300, n_eval_episodes=2, curve_path=curve)
+    model.learn(1000, callback=callback)
+    rows = read_csv(curve)
+    # Step 0, every 300 env steps, and the end
+    assert [int(row["env_steps"]) for row in rows] == [0, 300, 600, 900, 1000]
+    for row in rows:
+        if n_actors == 1:
+            assert row["actors_mean"] == row["eval_mean"]
+        else:  # the best actor's mean, and the mean over both
+            assert float(row["actors_mean"]) <= float(row["eval_mean"])
+
+
+def test_wall_limit_stops_training(tmp_path):
+    from stable_baselines3.common.env_util import make_vec_env
+
+    from sb3_pcvf import PCAC
+
+    model = PCAC("MlpPolicy", "Pendulum-v1", embedding_kwargs=dict(n_probes=4), policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16])), seed=0)
+    callback = TimedEvalCallback(make_vec_env("Pendulum-v1"), 1000, 1, tmp_path / "curve.csv", max_wall_s=0.0)
+    model.learn(100_000, callback=callback)
+    assert model.num_timesteps < 100_000
+    assert int(read_csv(tmp_path / "curve.csv")[-1]["env_steps"]) == model.num_timesteps
+
+
+def write_fake_run(results: Path, env: str, algo: str, seed: int, steps: list[int], final: float) -> dict:
+    rng = np.random.default_rng(seed)
+    curve = results / env / algo / f"seed{seed}.csv"
+    curve.parent.mkdir(parents=True, exist_ok=True)
+    returns = np.linspace(-1500, final, len(steps)) + rng.normal(0, 10, len(steps))
+    returns[-1] = final
+    with open(curve, "w", newline="") as file:
+        writer = csv.writer(file)
+        writer.writerow(CURVE_COLUMNS)
+        for index, (step, value) in enumerate(zip(steps, returns)):
+            writer.writerow([step, 2.0 * index, round(value, 1), 50.0, 10, round(value - 20, 1), 1.5 * index])
+    return dict(env=env, algo=algo, seed=seed, env_steps=steps[-1], wall_s=2.0 * (len(steps) - 1), eval_mean=final,
+                eval_std=50.0, eval_episodes=10, date="2026-12-13")  # fmt: skip
+
+
+def test_report_from_fake_csvs(tmp_path):
+    results = tmp_path / "results"
+    rows = []
+    for seed in range(5):
+        rows.append(write_fake_run(results, "Pendulum-v1", "td3", seed, list(range(0, 20_001, 1000)), -150.0 - 10 * seed))
+        rows.append(write_fake_run(results, "Pendulum-v1", "pcac", seed, list(range(0, 200_001, 10_000)), -400.0 + 20 * seed))
+        rows.append(write_fake_run(results, "Pendulum-v1", "pcac-actors2", seed, list(range(0, 1_000_001, 50_000)), -200.0))
+    for seed in range(3):
+        rows.append(write_fake_run(results, "HalfCheetah-v5", "cmp_pcac", seed, list(range(0, 3_000_001, 150_000)), 3000.0))
+        rows.append(write_fake_run(results, "HalfCheetah-v5", "td3", seed, list(range(0, 300_001, 25_000)), 6000.0))
+    for row in rows:
+        append_summary(results / "summary.csv", row)
+    embeddings = tmp_path / "RESULTS_embeddings.md"
+    embeddings.write_text("## Embeddings\n\nverbatim | text\n")
+    output = tmp_path / "RESULTS.md"
+    text = report.report(results, output, embeddings)
+
+    assert output.read_text() == text
+    assert "## Pendulum-v1" in text and "## HalfCheetah-v5" in text and "## Ablation `ablation-actors`" in text
+    assert "-170.0 +/- 14.1" in text  # td3: mean and std over the 5 seeds
+    assert "| 200k | 1M (**shorter run**) |" in text  # pcac ran 200k of its 1M
+    assert "20k |" in text and "(**shorter run**)" not in text.split("`td3`")[1].split("\n")[0]
+    assert "--suite pendulum-pcvf --algos pcac --seeds 0 1 2 3 4 --timesteps 200000" in text
+    assert "rl-zoo3 benchmark.md" in text and "thesis" in text
+    assert "**0.50**" in text  # 3000 / 6000 at equal wall-clock
+    assert "-220.0 +/- 0.0" in text  # mean over actors of pcac-actors2
+    assert text.rstrip().endswith("verbatim | text")
+    iqm_line = next(line for line in text.splitlines() if line.startswith("| `td3`") and "20k" in line)
+    assert "IQM" not in iqm_line and "[" in iqm_line
+    for name in ("Pendulum-v1", "HalfCheetah-v5", "ablation-actors"):
+        for x in ("env_steps", "wall_s"):
+            png = results / "plots" / f"{name}_{x}.png"
+            assert png.stat().st_size > 10_000
+            assert f"]({os.path.relpath(png, tmp_path)})" in text
+
+
+def test_iqm_interval_brackets_the_point():
+    iqm, low, high = report.iqm_interval(np.array([-150.0, -160.0, -170.0, -900.0, -155.0]))
+    assert low <= iqm <= high and -170.0 <= iqm <= -150.0
