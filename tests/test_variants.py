@@ -322,3 +322,11 @@ def test_same_seed_same_result(name):
 def test_bad_options(algo_class, options, option):
     with pytest.raises(ValueError, match=option):
         algo_class("MlpPolicy", "Pendulum-v1", **options)
+
+
+def test_pssvf_can_standardise_its_returns():
+    model = PSSVF("MlpPolicy", "Pendulum-v1", normalize_targets=True, **TINY, seed=0)
+    model.learn(1000)
+    returns = model.replay_buffer.data["target"][: model.replay_buffer.size()]
+    np.testing.assert_allclose(model.target_rms.mean, returns.mean(), rtol=1e-3)
+    assert model.normalize_targets and PSSVF("MlpPolicy", "Pendulum-v1", **TINY).normalize_targets is False

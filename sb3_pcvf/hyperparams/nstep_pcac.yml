@@ -2,7 +2,8 @@
 # Thesis appendix A.2, Table 6 ("N-Step"): "n-step" = n_steps, "in states" = fingerprint probe
 # states, "hidden dims" = critic layers, "rb size" = buffer_size (segments); gamma 0.98 (A.2.4).
 # Policies: 3-64-1 on Pendulum, 17-128-128-6 on HalfCheetah (A.2).
-# Not in the table: tau (1: no target critic, as Algorithm 2 is written) and n_timesteps, the
+# Not in the table: tau (0.005: a Polyak target critic updated after every critic step, the thesis
+# code's setting; the class default; 1 switches it off, as Algorithm 2 is written) and n_timesteps, the
 # budgets of the thesis's curves (Pendulum 2M, HalfCheetah 15M, Figures 13 and 17).
 # HalfCheetah trains on 300-step rollouts and is evaluated on the full 1000 steps (section 3.1).
 
@@ -23,7 +24,7 @@ Pendulum-v1:
   critic_steps: 10
   actor_steps: 10
   gamma: 0.98
-  tau: 1.0
+  tau: 0.005
 
 HalfCheetah-v5:
   n_timesteps: !!float 15e6
@@ -43,4 +44,4 @@ HalfCheetah-v5:
   critic_steps: 11
   actor_steps: 4
   gamma: 0.98
-  tau: 1.0
+  tau: 0.005

@@ -1,6 +1,7 @@
 # Parameter-Based Action Value Function: sb3_pcvf.PAVF (Faccio et al. 2021, thesis 2.8.1).
-# Not in the thesis's tables (it was not run there): PSVF's settings (Table 1, "PSVF"), whose
-# state-action analogue it is; the critic also takes the action. Flat parameter embedding;
+# Not in the thesis's tables (it was not run there). Pendulum: the class defaults, from the thesis
+# code's PAVF experiment configuration (noise 0.4, both learning rates 1e-4, buffer 2M, 10/10 steps);
+# HalfCheetah: PSVF's Table 1 settings, whose state-action analogue it is. Flat parameter embedding;
 # gamma 0.99 (A.2); tau 1 (no target critic).
 # Policies: 3-64-1 on Pendulum, 17-128-128-6 on HalfCheetah (A.2).
 # n_timesteps: the budgets of the thesis's PSVF curves (Pendulum 2M, HalfCheetah 15M, Figures 2 and 17).
@@ -11,11 +12,11 @@ Pendulum-v1:
   policy: 'MlpPolicy'
   embedding: 'flat'
   policy_kwargs: "dict(net_arch=dict(pi=[64], vf=[512, 512, 512]))"
-  noise_std: 0.2
+  noise_std: 0.4
   epsilon: 0.0
   random_policy_prob: 0.0
   critic_learning_rate: !!float 1e-4
-  learning_rate: !!float 1e-2
+  learning_rate: !!float 1e-4
   buffer_size: 2000000
   batch_size: 32
   critic_steps: 10

@@ -38,6 +38,7 @@ class PSSVF(PCAC):
     :param epsilon: Probability of exploring with the unperturbed actor
     :param random_policy_prob: Probability of exploring with a freshly initialised network
     :param n_actors: Number of actors sharing the critic
+    :param normalize_targets: Standardise the episode returns with running statistics (the thesis code did)
     :param replay_sampling: ``"uniform"`` or ``"recency"`` (policies weighted by ``(1 / age) ** recency_exponent``)
     :param recency_exponent: Exponent of recency-weighted sampling
     :param policy_kwargs: Extra arguments of the policy, e.g. ``net_arch=dict(pi=[64], vf=[512, 512, 512])``
@@ -66,6 +67,7 @@ class PSSVF(PCAC):
         epsilon: float = 0.0,
         random_policy_prob: float = 0.0,
         n_actors: int = 1,
+        normalize_targets: bool = False,
         replay_sampling: str = "uniform",
         recency_exponent: float = 1.1,
         policy_kwargs: Optional[dict[str, Any]] = None,
@@ -93,6 +95,7 @@ class PSSVF(PCAC):
             epsilon=epsilon,
             random_policy_prob=random_policy_prob,
             n_actors=n_actors,
+            normalize_targets=normalize_targets,
             replay_sampling=replay_sampling,
             recency_exponent=recency_exponent,
             policy_kwargs=policy_kwargs,
