@@ -194,9 +194,11 @@ class Runner:
                 self._processes.discard(process)
         if returncode != 0:
             raise RuntimeError(f"{run.spec.name} seed {run.seed} on {run.spec.env} exited with {returncode}; see {log.name}")
-        rows = read_csv(curve)
+        final = read_csv(curve)[-1]
+        # The zoo saves and exits cleanly on Ctrl-C: such a run is not finished
+        if not run.is_done([dict(final, env=run.spec.env, algo=run.spec.name, seed=str(run.seed))]):
+            raise RuntimeError(f"{run.spec.name} seed {run.seed} on {run.spec.env} stopped at {final['env_steps']} env steps")
         write_atomically(self.curve_path(run), curve.read_text())
-        final = rows[-1]
         return dict(
             env=run.spec.env,
             algo=run.spec.name,

@@ -103,7 +103,10 @@ def test_is_done_and_matched_wall():
     td3 = next(spec for spec in SUITES["halfcheetah"] if spec.key == "td3")
     rows = [dict(env="HalfCheetah-v5", algo=algo, wall_s=wall) for algo, wall in (("cmp_pcac", "100"), ("nstep_pcac", "300"), ("td3", "9"))]
     assert matched_wall(td3, rows) == 200.0 and matched_wall(td3, []) is None
-    assert "-params" in run.command(Path("c.csv"), Path("logs")) or not spec.params
+    nstep = Run(SUITES["ablation-nstep"][0], seed=3, budget=1000, eval_freq=100, eval_episodes=10, max_wall_s=5.0, extra_params=("tau:1.0",))
+    command = nstep.command(Path("c.csv"), Path("logs"))
+    assert command[command.index("--algo") + 1] == "nstep_pcac" and command[command.index("--seed") + 1] == "3"
+    assert command[command.index("--max-wall") + 1] == "5.0" and command[-3:] == ["-params", "n_steps:25", "tau:1.0"]
 
 
 @pytest.mark.parametrize("n_actors", [1, 2])
