@@ -147,9 +147,9 @@ def table(results: Path, summary: pd.DataFrame, env: str, algos: list[str], acto
         else:
             budget_text = steps_text(budget) + (" (**shorter run**)" if rows.env_steps.min() < budget else "")
         iqm, low, high = iqm_interval(scores)
+        spread, iqm_text = (f" +/- {scores.std():.1f}", f"{iqm:.1f} [{low:.1f}, {high:.1f}]") if len(scores) > 1 else (" (1 seed)", f"{iqm:.1f}")
         evaluations = f"{min(len(curve) for curve in curves)} x {int(rows.eval_episodes.min())} ep" if curves else "-"
-        cells = [f"`{algo}`", seed_list(seeds), steps_text(steps), budget_text, evaluations, f"{scores.mean():.1f} +/- {scores.std():.1f}",
-                 f"{iqm:.1f} [{low:.1f}, {high:.1f}]"]  # fmt: skip
+        cells = [f"`{algo}`", seed_list(seeds), steps_text(steps), budget_text, evaluations, f"{scores.mean():.1f}{spread}", iqm_text]
         if actors:
             over_actors = np.array([curve.actors_mean.iloc[-1] for curve in curves])
             cells.append(f"{over_actors.mean():.1f} +/- {over_actors.std():.1f}")
@@ -275,6 +275,16 @@ def section(results: Path, summary: pd.DataFrame, env: str, algos: list[str], na
     return "\n\n".join(parts)
 
 
+def in_suite_order(env: str, algos: set[str]) -> list[str]:
+    """
+    :param env: Environment id
+    :param algos: Run labels
+    :return: The labels in the order of ``SUITES``, labels of no suite last
+    """
+    order = [spec.name for specs in SUITES.values() for spec in specs if spec.env == env]
+    return sorted(algos, key=lambda algo: (order.index(algo) if algo in order else len(order), algo))
+
+
 def report(results: Path, output: Path, embeddings: Path) -> str:
     """
     :param results: Results folder
@@ -298,11 +308,12 @@ def report(results: Path, output: Path, embeddings: Path) -> str:
         "evaluations left out, on 2 CPU cores shared with other jobs (CPU below wall means the process waited "
         "for a core). A run whose env steps fall short of the issue's budget is marked **shorter run**. "
         "Published figures are quoted from `/work/shared/ANCHORS.md` with their sources; the thesis used "
-        "Pendulum-v0 and HalfCheetah-v2, the zoo HalfCheetah-v3.",
+        "Pendulum-v0 and HalfCheetah-v2, the zoo HalfCheetah-v3; the zoo's +/- is the spread over the evaluation "
+        "episodes of one trained agent, ours the spread over seeds of each seed's mean.",
     ]
     envs = sorted(set(summary.env), key=lambda env: (env != PENDULUM, env))
     for env in envs:
-        algos = [algo for algo in sorted(set(summary[summary.env == env].algo)) if suite_of(env, algo) not in ABLATIONS]
+        algos = [algo for algo in in_suite_order(env, set(summary[summary.env == env].algo)) if suite_of(env, algo) not in ABLATIONS]
         if algos:
             parts += [f"## {env}", section(results, summary, env, algos, env, output)]
             ratio = wall_ratio(summary, env)
