@@ -23,7 +23,7 @@ import pandas as pd  # noqa: E402
 from arch.bootstrap import IIDBootstrap  # noqa: E402
 from rliable import metrics  # noqa: E402
 
-from benchmarks.suites import ABLATIONS, PENDULUM, SUITES, issue_budget, suite_of  # noqa: E402
+from benchmarks.suites import ABLATIONS, PENDULUM, SUITES, find_spec, issue_budget, suite_of  # noqa: E402
 
 BENCHMARKS = Path(__file__).parent
 RESULTS = BENCHMARKS / "results"
@@ -139,7 +139,7 @@ def table(results: Path, summary: pd.DataFrame, env: str, algos: list[str], acto
         curves = load_curves(results, env, algo, seeds)
         budget = issue_budget(env, algo)
         steps = float(rows.env_steps.median())
-        spec = next((spec for specs in SUITES.values() for spec in specs if spec.env == env and spec.name == algo), None)
+        spec = find_spec(env, algo)
         if spec is not None and spec.match_wall:
             budget_text = "wall-clock of the PCVF runs"
         elif budget is None:
@@ -178,8 +178,7 @@ def commands(summary: pd.DataFrame, env: str, algos: list[str]) -> str:
             lines.append(f"- `{algo}`: not a run of any set in `benchmarks/suites.py`")
             continue
         command = f"python -m benchmarks.run --suite {suite} --algos {algo} --seeds {' '.join(map(str, sorted(rows.seed)))}"
-        spec = next(spec for spec in SUITES[suite] if spec.env == env and spec.name == algo)
-        if budget is not None and rows.env_steps.min() < budget and not spec.match_wall:
+        if budget is not None and rows.env_steps.min() < budget and not find_spec(env, algo).match_wall:  # type: ignore[union-attr]
             command += f" --timesteps {int(rows.env_steps.min())}"
         lines.append(f"- `{command}`")
     return "\n".join(lines)

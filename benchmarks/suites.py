@@ -65,17 +65,23 @@ SUITES: dict[str, list[Spec]] = {
 ABLATIONS = ("ablation-nstep", "ablation-actors")
 
 
+def find_spec(env: str, label: str) -> Optional[Spec]:
+    """
+    :param env: Environment id
+    :param label: Run label
+    :return: The spec of that run, or None if no suite has it
+    """
+    return next((spec for specs in SUITES.values() for spec in specs if spec.env == env and spec.name == label), None)
+
+
 def issue_budget(env: str, label: str) -> Optional[int]:
     """
     :param env: Environment id
     :param label: Run label
     :return: The issue's budget in env steps for that run, or None if no suite has it
     """
-    for specs in SUITES.values():
-        for spec in specs:
-            if spec.env == env and spec.name == label:
-                return spec.budget
-    return None
+    spec = find_spec(env, label)
+    return None if spec is None else spec.budget
 
 
 def suite_of(env: str, label: str) -> Optional[str]:
