@@ -6,7 +6,7 @@ import torch as th
 from stable_baselines3 import TD3
 from torch.nn.utils import vector_to_parameters
 
-from benchmarks.embeddings import datasets, probes, reconstruction, scalability, zero_shot
+from benchmarks.embeddings import datasets, probes, reconstruction, scalability, summary, zero_shot
 from sb3_pcvf.common.functional_policy import FunctionalPolicy
 from sb3_pcvf.embeddings import make_embedding
 
@@ -120,3 +120,13 @@ def test_zero_shot(tmp_path, monkeypatch):
     values = [value for _, _, value in zero_shot.ascend(model, 0, (0, 30), learning_rate=1e-2)]
     assert values[1] > values[0]
     assert all(th.equal(a, b) for a, b in zip(critic_before, model.critic.parameters()))
+
+
+def test_summary_tables(tmp_path):
+    path = tmp_path / "reconstruction.csv"
+    path.write_text(
+        "embedding,dataset,run,split,final_loss,mean_embedding_loss,steps,date\n"
+        "fingerprint,pendulum,0,val,0.1,0.4,10,2026-01-01\nfingerprint,pendulum,1,val,0.3,0.2,10,2026-01-01\n"
+    )
+    table = summary.reconstruction_table(path)
+    assert "| pendulum | fingerprint | val | 2 | 0.2000 ± 0.1000 | 0.3000 ± 0.1000 | 2.33 | 1/2 |" in table

@@ -40,22 +40,22 @@ def reconstruction_table(path: Path) -> str:
 def probes_table(path: Path) -> str:
     """
     :param path: ``probes.csv``
-    :return: One line per run, then per config the mean return over seeds
+    :return: One line per run, then per config and budget the mean return over seeds
     """
     frame = pd.read_csv(path)
     lines = [
         "| config | seed | env steps | eval return | near circle before | near circle after | reachable after | mean shift | wall s |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
-    for row in frame.sort_values(["config", "seed"]).itertuples():
+    for row in frame.sort_values(["env_steps", "config", "seed"]).itertuples():
         lines.append(
             f"| {row.config} | {row.seed} | {row.env_steps} | {row.eval_mean:.1f} ± {row.eval_std:.1f} | "
             f"{row.frac_circle_before:.3f} | {row.frac_circle_after:.3f} | {row.frac_reachable_after:.3f} | "
             f"{row.mean_shift:.3f} | {row.wall_s:.0f} |"
         )
-    lines += ["", "| config | seeds | mean eval return over seeds (± std) |", "|---|---|---|"]
-    for config, group in frame.groupby("config"):
-        lines.append(f"| {config} | {len(group)} | {_mean_std(group['eval_mean'], 1)} |")
+    lines += ["", "| config | env steps | seeds | mean eval return over seeds (± std) |", "|---|---|---|---|"]
+    for (config, steps), group in frame.groupby(["config", "env_steps"]):
+        lines.append(f"| {config} | {steps} | {len(group)} | {_mean_std(group['eval_mean'], 1)} |")
     return "\n".join(lines)
 
 
