@@ -86,7 +86,8 @@ def options_table(rows: list[dict]) -> str:
         returns = np.array([float(row["eval_mean"]) for row in runs])
         seeds = ", ".join(sorted(row["seed"] for row in runs))
         dates = ", ".join(sorted({row["date"] for row in runs}))
-        lines.append(f"| {variant} | {steps} | {seeds} | {returns.mean():.0f} +/- {returns.std():.0f} | {dates} |")
+        spread = f" +/- {returns.std():.0f}" if len(returns) > 1 else " (one seed)"
+        lines.append(f"| {variant} | {steps} | {seeds} | {returns.mean():.0f}{spread} | {dates} |")
     return "\n".join(lines)
 
 
