@@ -35,7 +35,6 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Optional
 
-from benchmarks.evaluation import CURVE_COLUMNS
 from benchmarks.suites import SUITES, Spec
 
 REPO = Path(__file__).resolve().parents[1]

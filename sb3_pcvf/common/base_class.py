@@ -363,7 +363,7 @@ class BasePCVF(BaseAlgorithm):
         total_timesteps: int,
         callback: MaybeCallback = None,
         log_interval: Optional[int] = 4,
-        tb_log_name: str = "run",
+        tb_log_name: Optional[str] = None,
         reset_num_timesteps: bool = True,
         progress_bar: bool = False,
     ) -> SelfBasePCVF:
@@ -373,13 +373,13 @@ class BasePCVF(BaseAlgorithm):
         :param total_timesteps: Number of env steps
         :param callback: Callback(s) called at every env step
         :param log_interval: Log every ``log_interval`` episodes (None: never)
-        :param tb_log_name: Name of the tensorboard run
+        :param tb_log_name: Name of the tensorboard run (default: the class name)
         :param reset_num_timesteps: Whether to reset the step counter (False continues the previous run)
         :param progress_bar: Show a progress bar (tqdm and rich)
         :return: The trained model
         """
         total_timesteps, callback = self._setup_learn(
-            total_timesteps, callback, reset_num_timesteps, tb_log_name, progress_bar
+            total_timesteps, callback, reset_num_timesteps, tb_log_name or type(self).__name__, progress_bar
         )
         callback.on_training_start(locals(), globals())
         assert self.env is not None and self._env_rollouts is not None

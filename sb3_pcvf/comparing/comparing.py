@@ -1,17 +1,16 @@
 """Comparing Policy-Conditioned Actor Critic: RL as binary classification (thesis 5.2, Algorithms 3 and 6)."""
 
-from typing import Any, ClassVar, Optional, TypeVar, Union
+from typing import Any, ClassVar, Optional, Union
 
 import numpy as np
 import torch as th
 import torch.nn.functional as F
 from stable_baselines3.common.policies import BasePolicy
-from stable_baselines3.common.type_aliases import GymEnv, MaybeCallback, Schedule
+from stable_baselines3.common.type_aliases import GymEnv, Schedule
 
 from sb3_pcvf.comparing.policies import ComparingPolicy, PairCritic
 from sb3_pcvf.pcac import PCAC
 
-SelfComparingPCAC = TypeVar("SelfComparingPCAC", bound="ComparingPCAC")
 
 COMPARING_VALUE_INPUTS = ("state", "start_state")
 ACTOR_LOSSES = ("logit", "bce")
@@ -220,21 +219,3 @@ class ComparingPCAC(PCAC):
             losses.append(loss.item() / self.n_actors)
         if losses:
             self.logger.record("train/actor_loss", float(np.mean(losses)))
-
-    def learn(
-        self: SelfComparingPCAC,
-        total_timesteps: int,
-        callback: MaybeCallback = None,
-        log_interval: Optional[int] = 4,
-        tb_log_name: str = "ComparingPCAC",
-        reset_num_timesteps: bool = True,
-        progress_bar: bool = False,
-    ) -> SelfComparingPCAC:
-        return super().learn(
-            total_timesteps=total_timesteps,
-            callback=callback,
-            log_interval=log_interval,
-            tb_log_name=tb_log_name,
-            reset_num_timesteps=reset_num_timesteps,
-            progress_bar=progress_bar,
-        )

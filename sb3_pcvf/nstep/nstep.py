@@ -1,17 +1,16 @@
 """N-step Policy-Conditioned Actor Critic (thesis 5.1, Algorithm 2)."""
 
-from typing import Any, Optional, TypeVar, Union
+from typing import Any, Optional, Union
 
 import numpy as np
 import torch as th
-from stable_baselines3.common.type_aliases import GymEnv, MaybeCallback, Schedule
+from stable_baselines3.common.type_aliases import GymEnv, Schedule
 
 from sb3_pcvf.common.base_class import Rollout, check_positive
 from sb3_pcvf.common.returns import discounted_returns_to_go
 from sb3_pcvf.pbvf.bootstrapped import BootstrappedPCAC
 from sb3_pcvf.pbvf.policies import BootstrappedPolicy
 
-SelfNStepPCAC = TypeVar("SelfNStepPCAC", bound="NStepPCAC")
 
 
 class NStepPCAC(BootstrappedPCAC):
@@ -139,21 +138,3 @@ class NStepPCAC(BootstrappedPCAC):
             "discount": np.array([self.gamma**length * (1.0 - float(rollout.terminated))], dtype=np.float32),
         }
         self.replay_buffer.add(rollout.params, rows)
-
-    def learn(
-        self: SelfNStepPCAC,
-        total_timesteps: int,
-        callback: MaybeCallback = None,
-        log_interval: Optional[int] = 4,
-        tb_log_name: str = "NStepPCAC",
-        reset_num_timesteps: bool = True,
-        progress_bar: bool = False,
-    ) -> SelfNStepPCAC:
-        return super().learn(
-            total_timesteps=total_timesteps,
-            callback=callback,
-            log_interval=log_interval,
-            tb_log_name=tb_log_name,
-            reset_num_timesteps=reset_num_timesteps,
-            progress_bar=progress_bar,
-        )

@@ -1,14 +1,13 @@
 """Parameter-Based Start State Value Function (Faccio et al. 2021; thesis 2.8.1)."""
 
-from typing import Any, Optional, TypeVar, Union
+from typing import Any, Optional, Union
 
 import torch as th
-from stable_baselines3.common.type_aliases import GymEnv, MaybeCallback, Schedule
+from stable_baselines3.common.type_aliases import GymEnv, Schedule
 
 from sb3_pcvf.common.policies import PCVFPolicy
 from sb3_pcvf.pcac import PCAC
 
-SelfPSSVF = TypeVar("SelfPSSVF", bound="PSSVF")
 
 
 class PSSVF(PCAC):
@@ -105,22 +104,4 @@ class PSSVF(PCAC):
             seed=seed,
             device=device,
             _init_setup_model=_init_setup_model,
-        )
-
-    def learn(
-        self: SelfPSSVF,
-        total_timesteps: int,
-        callback: MaybeCallback = None,
-        log_interval: Optional[int] = 4,
-        tb_log_name: str = "PSSVF",
-        reset_num_timesteps: bool = True,
-        progress_bar: bool = False,
-    ) -> SelfPSSVF:
-        return super().learn(
-            total_timesteps=total_timesteps,
-            callback=callback,
-            log_interval=log_interval,
-            tb_log_name=tb_log_name,
-            reset_num_timesteps=reset_num_timesteps,
-            progress_bar=progress_bar,
         )

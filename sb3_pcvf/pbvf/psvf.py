@@ -1,15 +1,13 @@
 """Parameter-Based State and Action Value Functions (Faccio et al. 2021; thesis 2.8.1)."""
 
-from typing import Any, Optional, TypeVar, Union
+from typing import Any, Optional, Union
 
 import torch as th
-from stable_baselines3.common.type_aliases import GymEnv, MaybeCallback, Schedule
+from stable_baselines3.common.type_aliases import GymEnv, Schedule
 
 from sb3_pcvf.pbvf.bootstrapped import BootstrappedPCAC
 from sb3_pcvf.pbvf.policies import BootstrappedPolicy
 
-SelfPSVF = TypeVar("SelfPSVF", bound="PSVF")
-SelfPAVF = TypeVar("SelfPAVF", bound="PAVF")
 
 
 class PSVF(BootstrappedPCAC):
@@ -107,24 +105,6 @@ class PSVF(BootstrappedPCAC):
             seed=seed,
             device=device,
             _init_setup_model=_init_setup_model,
-        )
-
-    def learn(
-        self: SelfPSVF,
-        total_timesteps: int,
-        callback: MaybeCallback = None,
-        log_interval: Optional[int] = 4,
-        tb_log_name: str = "PSVF",
-        reset_num_timesteps: bool = True,
-        progress_bar: bool = False,
-    ) -> SelfPSVF:
-        return super().learn(
-            total_timesteps=total_timesteps,
-            callback=callback,
-            log_interval=log_interval,
-            tb_log_name=tb_log_name,
-            reset_num_timesteps=reset_num_timesteps,
-            progress_bar=progress_bar,
         )
 
 
@@ -226,22 +206,4 @@ class PAVF(BootstrappedPCAC):
             seed=seed,
             device=device,
             _init_setup_model=_init_setup_model,
-        )
-
-    def learn(
-        self: SelfPAVF,
-        total_timesteps: int,
-        callback: MaybeCallback = None,
-        log_interval: Optional[int] = 4,
-        tb_log_name: str = "PAVF",
-        reset_num_timesteps: bool = True,
-        progress_bar: bool = False,
-    ) -> SelfPAVF:
-        return super().learn(
-            total_timesteps=total_timesteps,
-            callback=callback,
-            log_interval=log_interval,
-            tb_log_name=tb_log_name,
-            reset_num_timesteps=reset_num_timesteps,
-            progress_bar=progress_bar,
         )

@@ -1,13 +1,13 @@
 """Policy-Conditioned Actor Critic: State, Start State and State-Action variants (thesis 3.3, A.1)."""
 
-from typing import Any, ClassVar, Optional, TypeVar, Union
+from typing import Any, ClassVar, Optional, Union
 
 import numpy as np
 import torch as th
 import torch.nn.functional as F
 from stable_baselines3.common.policies import BasePolicy
 from stable_baselines3.common.running_mean_std import RunningMeanStd
-from stable_baselines3.common.type_aliases import GymEnv, MaybeCallback, Schedule
+from stable_baselines3.common.type_aliases import GymEnv, Schedule
 
 from sb3_pcvf.common.base_class import BasePCVF, Rollout
 from sb3_pcvf.common.buffers import FieldSpec
@@ -15,7 +15,6 @@ from sb3_pcvf.common.policies import VALUE_INPUTS, PCVFPolicy
 from sb3_pcvf.common.returns import discounted_returns_to_go
 from sb3_pcvf.embeddings import check_embedding
 
-SelfPCAC = TypeVar("SelfPCAC", bound="PCAC")
 
 
 class PCAC(BasePCVF):
@@ -224,21 +223,3 @@ class PCAC(BasePCVF):
         actor_index = th.arange(self.n_actors, device=self.device).repeat_interleave(len(obs))
         values = self.policy.critic(embeddings, embedding_index=actor_index, **inputs)
         return values.reshape(self.n_actors, len(obs))
-
-    def learn(
-        self: SelfPCAC,
-        total_timesteps: int,
-        callback: MaybeCallback = None,
-        log_interval: Optional[int] = 4,
-        tb_log_name: str = "PCAC",
-        reset_num_timesteps: bool = True,
-        progress_bar: bool = False,
-    ) -> SelfPCAC:
-        return super().learn(
-            total_timesteps=total_timesteps,
-            callback=callback,
-            log_interval=log_interval,
-            tb_log_name=tb_log_name,
-            reset_num_timesteps=reset_num_timesteps,
-            progress_bar=progress_bar,
-        )
