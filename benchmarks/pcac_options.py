@@ -4,7 +4,9 @@ Pendulum-v1, whose 200-step time limit is the only way an episode ends:
 
 - ``thesis``: the time limit ends the Monte Carlo sum (the default);
 - ``time_feature``: sb3-contrib's ``TimeFeatureWrapper`` tells the critic (and the policy) the time left;
-- ``normalize_targets``: targets standardised with running statistics.
+- ``normalize_targets``: targets standardised with running statistics;
+- ``normalize_obs``: observations normalised by ``VecNormalize`` (rewards not), as the thesis fed
+  normalised observations to policy and critic; evaluation uses the training statistics, frozen.
 
 Each (variant, seed) trains for ``--timesteps`` env steps, then is evaluated deterministically on
 ``--eval-episodes`` full-length episodes. One CSV row per finished run goes to
@@ -22,7 +24,7 @@ from pathlib import Path
 
 RESULTS = Path(__file__).parent / "results" / "pcac_options.csv"
 COLUMNS = ["variant", "seed", "env_steps", "wall_s", "eval_mean", "eval_std", "eval_episodes", "date"]
-VARIANTS = ("thesis", "time_feature", "normalize_targets")
+VARIANTS = ("thesis", "time_feature", "normalize_targets", "normalize_obs")
 ENV_ID = "Pendulum-v1"
 
 
@@ -38,17 +40,23 @@ def run(variant: str, seed: int, timesteps: int, eval_episodes: int) -> dict:
     from sb3_contrib.common.wrappers import TimeFeatureWrapper
     from stable_baselines3.common.env_util import make_vec_env
     from stable_baselines3.common.evaluation import evaluate_policy
+    from stable_baselines3.common.vec_env import VecNormalize
 
     from sb3_pcvf import PCAC
 
     th.set_num_threads(1)
     wrapper = TimeFeatureWrapper if variant == "time_feature" else None
     env = make_vec_env(ENV_ID, seed=seed, wrapper_class=wrapper)
+    if variant == "normalize_obs":
+        env = VecNormalize(env, norm_obs=True, norm_reward=False)
     model = PCAC("MlpPolicy", env, normalize_targets=variant == "normalize_targets", seed=seed)
     start = time.perf_counter()
     model.learn(timesteps)
     wall = time.perf_counter() - start
     eval_env = make_vec_env(ENV_ID, seed=seed + 10_000, wrapper_class=wrapper)
+    if variant == "normalize_obs":
+        eval_env = VecNormalize(eval_env, norm_obs=True, norm_reward=False, training=False)
+        eval_env.obs_rms = env.obs_rms.copy()
     mean, std = evaluate_policy(model, eval_env, n_eval_episodes=eval_episodes, deterministic=True)
     return dict(
         variant=variant,
