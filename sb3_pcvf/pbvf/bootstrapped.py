@@ -4,7 +4,6 @@ from typing import Any, ClassVar, Union
 
 import numpy as np
 import torch as th
-import torch.nn.functional as F
 from stable_baselines3.common.policies import BasePolicy
 from stable_baselines3.common.type_aliases import GymEnv
 from stable_baselines3.common.utils import polyak_update
@@ -101,6 +100,9 @@ class BootstrappedPCAC(PCAC):
         params = batch.policy_params[batch.policy_index]
         return {"obs": next_obs, "actions": self.functional_policy.forward(params, next_obs[:, None, :])[:, 0]}
 
+    def _critic_targets(self, batch: PolicyBatch) -> th.Tensor:
+        return self.td_targets(batch)
+
     def td_targets(self, batch: PolicyBatch) -> th.Tensor:
         """
         :param batch: Sampled rows
@@ -108,25 +110,11 @@ class BootstrappedPCAC(PCAC):
         """
         critic = self.policy.critic if self.policy.critic_target is None else self.policy.critic_target
         with th.no_grad():
-            embeddings = critic.embedding(batch.policy_params)[batch.policy_index]
-            next_values = critic(embeddings, **self._next_critic_inputs(batch))
+            embeddings = critic.embedding(batch.policy_params)
+            next_values = critic(embeddings, embedding_index=batch.policy_index, **self._next_critic_inputs(batch))
         return batch.data["partial_return"] + batch.data["discount"] * next_values
 
     def _critic_gradient_step(self, loss: th.Tensor) -> None:
         super()._critic_gradient_step(loss)
         if self.policy.critic_target is not None:
             polyak_update(self.policy.critic.parameters(), self.policy.critic_target.parameters(), self.tau)
-
-    def _train_critic(self) -> None:
-        """``critic_steps`` regression steps of the critic (embedding included) on bootstrapped targets."""
-        critic = self.policy.critic
-        losses = []
-        for _ in range(self.critic_steps):
-            batch = self.replay_buffer.sample(self.batch_size)
-            targets = self.td_targets(batch)
-            embeddings = critic.embedding(batch.policy_params)[batch.policy_index]
-            loss = F.mse_loss(critic(embeddings, **self._critic_inputs(batch.data)), targets)
-            self._critic_gradient_step(loss)
-            losses.append(loss.item())
-        if losses:
-            self.logger.record("train/critic_loss", float(np.mean(losses)))

@@ -10,7 +10,7 @@ from stable_baselines3.common.running_mean_std import RunningMeanStd
 from stable_baselines3.common.type_aliases import GymEnv, Schedule
 
 from sb3_pcvf.common.base_class import BasePCVF, Rollout
-from sb3_pcvf.common.buffers import FieldSpec
+from sb3_pcvf.common.buffers import FieldSpec, PolicyBatch
 from sb3_pcvf.common.policies import VALUE_INPUTS, PCVFPolicy
 from sb3_pcvf.common.returns import discounted_returns_to_go
 from sb3_pcvf.embeddings import check_embedding
@@ -175,18 +175,26 @@ class PCAC(BasePCVF):
         self.logger.record("train/n_updates", self._n_updates, exclude="tensorboard")
 
     def _train_critic(self) -> None:
-        """``critic_steps`` regression steps of the critic (embedding included) on Monte Carlo returns."""
+        """``critic_steps`` regression steps of the critic (embedding included) on ``_critic_targets``."""
         critic = self.policy.critic
         losses = []
         for _ in range(self.critic_steps):
             batch = self.replay_buffer.sample(self.batch_size)
             embeddings = critic.embedding(batch.policy_params)
             values = critic(embeddings, embedding_index=batch.policy_index, **self._critic_inputs(batch.data))
-            loss = F.mse_loss(values, self._scaled_targets(batch.data["target"]))
+            loss = F.mse_loss(values, self._critic_targets(batch))
             self._critic_gradient_step(loss)
             losses.append(loss.item())
         if losses:
             self.logger.record("train/critic_loss", float(np.mean(losses)))
+
+    def _critic_targets(self, batch: PolicyBatch) -> th.Tensor:
+        """
+        :param batch: Sampled rows
+        :return: The critic's regression targets: the stored Monte Carlo returns, standardised if
+            ``normalize_targets``
+        """
+        return self._scaled_targets(batch.data["target"])
 
     def _scaled_targets(self, targets: th.Tensor) -> th.Tensor:
         """
