@@ -44,6 +44,18 @@ class Spec:
         return self.label or self.key
 
 
+# Changes to State PCAC (issue 5, item 5), each compared with the thesis's settings (key "pcac"); values are
+# the zoo's -params expressions
+TIME_FEATURE = {"env_wrapper": "'sb3_contrib.common.wrappers.TimeFeatureWrapper'"}
+RECENCY = {"replay_sampling": "'recency'"}
+NOISE_RANGE = {"noise_std": "(0.01, 0.3)"}
+PCAC_CHANGES = {
+    "time_feature": TIME_FEATURE,
+    "recency": RECENCY,
+    "noise_range": NOISE_RANGE,
+    "combined": {**TIME_FEATURE, **RECENCY, **NOISE_RANGE},
+}
+
 ZOO_PENDULUM_BUDGETS = {"td3": 20_000, "ddpg": 20_000, "sac": 20_000, "ppo": 100_000, "ars": 2_000_000}
 
 SUITES: dict[str, list[Spec]] = {
@@ -61,8 +73,12 @@ SUITES: dict[str, list[Spec]] = {
     "ablation-actors": [
         Spec(PENDULUM, "pcac", 1_000_000, label=f"pcac-actors{n}", params={"n_actors": str(n)}) for n in (1, 2, 4, 8, 16)
     ],
+    "ablation-pcac": [
+        Spec(PENDULUM, "pcac", 1_000_000, seeds=3),
+        *(Spec(PENDULUM, "pcac", 1_000_000, label=f"pcac-{name}", params=params, seeds=3) for name, params in PCAC_CHANGES.items()),
+    ],
 }
-ABLATIONS = ("ablation-nstep", "ablation-actors")
+ABLATIONS = ("ablation-nstep", "ablation-actors", "ablation-pcac")
 
 
 def find_spec(env: str, label: str) -> Optional[Spec]:

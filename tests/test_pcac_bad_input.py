@@ -35,6 +35,7 @@ class ImageObsEnv(DictObsEnv):
         (dict(buffer_size=-5), "buffer_size"),
         (dict(n_actors=0), "n_actors"),
         (dict(noise_std=-0.1), "noise_std"),
+        (dict(noise_std=(0.2, 0.1)), "noise_std as a range"),
         (dict(epsilon=1.5), "epsilon"),
         (dict(epsilon=-0.1), "epsilon"),
         (dict(random_policy_prob=2.0), "random_policy_prob"),

@@ -20,7 +20,7 @@ from stable_baselines3.common.vec_env import VecEnv
 
 from sb3_pcvf.common.buffers import FieldSpec, PolicyReplayBuffer
 from sb3_pcvf.common.cpu import configure_cpu_for_training
-from sb3_pcvf.common.exploration import ParameterExplorer, check_exploration_options
+from sb3_pcvf.common.exploration import NoiseStd, ParameterExplorer, check_exploration_options
 from sb3_pcvf.common.policies import FlatActor, PCVFPolicy
 
 SelfBasePCVF = TypeVar("SelfBasePCVF", bound="BasePCVF")
@@ -88,7 +88,8 @@ class BasePCVF(BaseAlgorithm):
     :param critic_steps: Critic gradient steps per finished exploration policy
     :param actor_steps: Actor gradient steps per finished exploration policy
     :param gamma: Discount factor
-    :param noise_std: Standard deviation of the parameter noise of exploration policies
+    :param noise_std: Standard deviation of the parameter noise of exploration policies, or a range
+        ``(low, high)`` to draw it from log-uniformly for each exploration policy
     :param epsilon: Probability of exploring with the unperturbed actor
     :param random_policy_prob: Probability of exploring with a freshly initialised network
     :param n_actors: Number of actors sharing the critic (thesis 5.3)
@@ -121,7 +122,7 @@ class BasePCVF(BaseAlgorithm):
         critic_steps: int,
         actor_steps: int,
         gamma: float,
-        noise_std: float,
+        noise_std: NoiseStd,
         epsilon: float,
         random_policy_prob: float,
         n_actors: int = 1,

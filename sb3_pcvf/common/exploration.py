@@ -1,5 +1,8 @@
 """Exploration in parameter space (thesis 3.3)."""
 
+import math
+from typing import Union
+
 import torch as th
 
 from sb3_pcvf.common.functional_policy import FunctionalPolicy
@@ -14,16 +17,29 @@ def check_probability(name: str, value: float) -> None:
         raise ValueError(f"{name} must be a probability in [0, 1], got {value!r}")
 
 
-def check_exploration_options(noise_std: float, epsilon: float, random_policy_prob: float) -> None:
+NoiseStd = Union[float, tuple[float, float]]
+
+
+def check_noise_std(noise_std: NoiseStd) -> None:
+    """
+    :param noise_std: A standard deviation >= 0, or a range ``(low, high)`` with ``0 < low <= high``
+    """
+    if isinstance(noise_std, (tuple, list)):
+        if len(noise_std) != 2 or not 0 < noise_std[0] <= noise_std[1]:
+            raise ValueError(f"noise_std as a range must be (low, high) with 0 < low <= high, got {noise_std!r}")
+    elif noise_std < 0:
+        raise ValueError(f"noise_std must be >= 0 or a range (low, high), got {noise_std!r}")
+
+
+def check_exploration_options(noise_std: NoiseStd, epsilon: float, random_policy_prob: float) -> None:
     """
     Raise a ``ValueError`` naming the first invalid exploration option.
 
-    :param noise_std: Must be >= 0
+    :param noise_std: A standard deviation >= 0, or a range ``(low, high)`` with ``0 < low <= high``
     :param epsilon: Must be in [0, 1]
     :param random_policy_prob: Must be in [0, 1], with ``epsilon + random_policy_prob <= 1``
     """
-    if noise_std < 0:
-        raise ValueError(f"noise_std must be >= 0, got {noise_std!r}")
+    check_noise_std(noise_std)
     check_probability("epsilon", epsilon)
     check_probability("random_policy_prob", random_policy_prob)
     if epsilon + random_policy_prob > 1.0:
@@ -37,17 +53,19 @@ class ParameterExplorer:
     - with probability ``random_policy_prob``, a freshly initialised network, drawn like PyTorch's
       ``nn.Linear`` default (every weight and bias uniform in +-1/sqrt(fan_in)), not a near-zero one;
     - else with probability ``epsilon``, theta itself (so the critic sees the actor it improves);
-    - else theta + N(0, noise_std^2) on every parameter.
+    - else theta + N(0, sigma^2) on every parameter, ``sigma = noise_std``; or, if ``noise_std`` is a
+      range ``(low, high)``, sigma drawn log-uniformly from it for each exploration policy, so the
+      critic sees policies at every distance from the actor, the actor's own neighbourhood included.
 
     Draws come from torch's global generator, which SB3's ``set_random_seed`` seeds.
 
     :param policy: The functional policy, for fresh initialisations
-    :param noise_std: Standard deviation of the parameter noise
+    :param noise_std: Standard deviation of the parameter noise, or its range ``(low, high)``
     :param epsilon: Probability of exploring with the unperturbed actor
     :param random_policy_prob: Probability of exploring with a freshly initialised network
     """
 
-    def __init__(self, policy: FunctionalPolicy, noise_std: float, epsilon: float, random_policy_prob: float) -> None:
+    def __init__(self, policy: FunctionalPolicy, noise_std: NoiseStd, epsilon: float, random_policy_prob: float) -> None:
         check_exploration_options(noise_std, epsilon, random_policy_prob)
         self.policy = policy
         self.noise_std = noise_std
@@ -64,4 +82,11 @@ class ParameterExplorer:
             return self.policy.init_params(1, device=params.device)[0]
         if draw < self.random_policy_prob + self.epsilon:
             return params.detach().clone()
-        return params.detach() + self.noise_std * th.randn_like(params)
+        return params.detach() + self._draw_sigma() * th.randn_like(params)
+
+    def _draw_sigma(self) -> float:
+        """:return: The noise scale of one exploration policy"""
+        if not isinstance(self.noise_std, (tuple, list)):
+            return self.noise_std
+        log_low, log_high = math.log(self.noise_std[0]), math.log(self.noise_std[1])
+        return math.exp(log_low + (log_high - log_low) * th.rand(()).item())

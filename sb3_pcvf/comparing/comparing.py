@@ -8,6 +8,7 @@ import torch.nn.functional as F
 from stable_baselines3.common.policies import BasePolicy
 from stable_baselines3.common.type_aliases import GymEnv, Schedule
 
+from sb3_pcvf.common.exploration import NoiseStd
 from sb3_pcvf.comparing.policies import ComparingPolicy, PairCritic
 from sb3_pcvf.pcac import PCAC
 
@@ -77,7 +78,8 @@ class ComparingPCAC(PCAC):
     :param critic_steps: Critic gradient steps per finished exploration episode
     :param actor_steps: Actor gradient steps per finished exploration episode
     :param gamma: Discount factor of the Monte Carlo returns
-    :param noise_std: Standard deviation of the parameter noise
+    :param noise_std: Standard deviation of the parameter noise, or a range ``(low, high)`` to draw
+        it from log-uniformly for each exploration policy
     :param epsilon: Probability of exploring with the unperturbed actor
     :param random_policy_prob: Probability of exploring with a freshly initialised network
     :param n_actors: Number of actors sharing the critic
@@ -112,7 +114,7 @@ class ComparingPCAC(PCAC):
         critic_steps: int = 10,
         actor_steps: int = 10,
         gamma: float = 0.99,
-        noise_std: float = 0.2,
+        noise_std: NoiseStd = 0.2,
         epsilon: float = 0.1,
         random_policy_prob: float = 0.1,
         n_actors: int = 1,

@@ -7,6 +7,7 @@ import torch as th
 from stable_baselines3.common.type_aliases import GymEnv, Schedule
 
 from sb3_pcvf.common.base_class import Rollout, check_positive
+from sb3_pcvf.common.exploration import NoiseStd
 from sb3_pcvf.common.returns import discounted_returns_to_go
 from sb3_pcvf.pbvf.bootstrapped import BootstrappedPCAC
 from sb3_pcvf.pbvf.policies import BootstrappedPolicy
@@ -52,7 +53,8 @@ class NStepPCAC(BootstrappedPCAC):
     :param actor_steps: Actor gradient steps per finished segment
     :param gamma: Discount factor
     :param tau: Polyak coefficient of the target critic, applied after every critic gradient step; 1: no target critic
-    :param noise_std: Standard deviation of the parameter noise
+    :param noise_std: Standard deviation of the parameter noise, or a range ``(low, high)`` to draw
+        it from log-uniformly for each exploration policy
     :param epsilon: Probability of exploring with the unperturbed actor
     :param random_policy_prob: Probability of exploring with a freshly initialised network
     :param n_actors: Number of actors sharing the critic
@@ -82,7 +84,7 @@ class NStepPCAC(BootstrappedPCAC):
         actor_steps: int = 10,
         gamma: float = 0.98,
         tau: float = 0.005,
-        noise_std: float = 0.1,
+        noise_std: NoiseStd = 0.1,
         epsilon: float = 0.0,
         random_policy_prob: float = 0.0,
         n_actors: int = 1,

@@ -5,6 +5,7 @@ from typing import Any, Optional, Union
 import torch as th
 from stable_baselines3.common.type_aliases import GymEnv, Schedule
 
+from sb3_pcvf.common.exploration import NoiseStd
 from sb3_pcvf.common.policies import PCVFPolicy
 from sb3_pcvf.pcac import PCAC
 
@@ -33,7 +34,8 @@ class PSSVF(PCAC):
     :param critic_steps: Critic gradient steps per finished exploration episode
     :param actor_steps: Actor gradient steps per finished exploration episode
     :param gamma: Discount factor of the episode return
-    :param noise_std: Standard deviation of the parameter noise
+    :param noise_std: Standard deviation of the parameter noise, or a range ``(low, high)`` to draw
+        it from log-uniformly for each exploration policy
     :param epsilon: Probability of exploring with the unperturbed actor
     :param random_policy_prob: Probability of exploring with a freshly initialised network
     :param n_actors: Number of actors sharing the critic
@@ -62,7 +64,7 @@ class PSSVF(PCAC):
         critic_steps: int = 10,
         actor_steps: int = 10,
         gamma: float = 1.0,
-        noise_std: float = 0.4,
+        noise_std: NoiseStd = 0.4,
         epsilon: float = 0.0,
         random_policy_prob: float = 0.0,
         n_actors: int = 1,

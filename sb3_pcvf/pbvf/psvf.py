@@ -5,6 +5,7 @@ from typing import Any, Optional, Union
 import torch as th
 from stable_baselines3.common.type_aliases import GymEnv, Schedule
 
+from sb3_pcvf.common.exploration import NoiseStd
 from sb3_pcvf.pbvf.bootstrapped import BootstrappedPCAC
 from sb3_pcvf.pbvf.policies import BootstrappedPolicy
 
@@ -35,7 +36,8 @@ class PSVF(BootstrappedPCAC):
     :param actor_steps: Actor gradient steps per finished exploration episode
     :param gamma: Discount factor
     :param tau: Polyak coefficient of a target critic, applied after every critic gradient step; 1: no target critic
-    :param noise_std: Standard deviation of the parameter noise
+    :param noise_std: Standard deviation of the parameter noise, or a range ``(low, high)`` to draw
+        it from log-uniformly for each exploration policy
     :param epsilon: Probability of exploring with the unperturbed actor
     :param random_policy_prob: Probability of exploring with a freshly initialised network
     :param n_actors: Number of actors sharing the critic
@@ -64,7 +66,7 @@ class PSVF(BootstrappedPCAC):
         actor_steps: int = 10,
         gamma: float = 0.99,
         tau: float = 1.0,
-        noise_std: float = 0.2,
+        noise_std: NoiseStd = 0.2,
         epsilon: float = 0.0,
         random_policy_prob: float = 0.0,
         n_actors: int = 1,
@@ -136,7 +138,8 @@ class PAVF(BootstrappedPCAC):
     :param actor_steps: Actor gradient steps per finished exploration episode
     :param gamma: Discount factor
     :param tau: Polyak coefficient of a target critic, applied after every critic gradient step; 1: no target critic
-    :param noise_std: Standard deviation of the parameter noise
+    :param noise_std: Standard deviation of the parameter noise, or a range ``(low, high)`` to draw
+        it from log-uniformly for each exploration policy
     :param epsilon: Probability of exploring with the unperturbed actor
     :param random_policy_prob: Probability of exploring with a freshly initialised network
     :param n_actors: Number of actors sharing the critic
@@ -165,7 +168,7 @@ class PAVF(BootstrappedPCAC):
         actor_steps: int = 10,
         gamma: float = 0.99,
         tau: float = 1.0,
-        noise_std: float = 0.4,
+        noise_std: NoiseStd = 0.4,
         epsilon: float = 0.0,
         random_policy_prob: float = 0.0,
         n_actors: int = 1,

@@ -11,6 +11,7 @@ from stable_baselines3.common.type_aliases import GymEnv, Schedule
 
 from sb3_pcvf.common.base_class import BasePCVF, Rollout
 from sb3_pcvf.common.buffers import FieldSpec, PolicyBatch
+from sb3_pcvf.common.exploration import NoiseStd
 from sb3_pcvf.common.policies import VALUE_INPUTS, PCVFPolicy
 from sb3_pcvf.common.returns import discounted_returns_to_go
 from sb3_pcvf.embeddings import check_embedding
@@ -53,7 +54,8 @@ class PCAC(BasePCVF):
     :param critic_steps: Critic gradient steps per finished exploration episode
     :param actor_steps: Actor gradient steps per finished exploration episode
     :param gamma: Discount factor of the Monte Carlo returns
-    :param noise_std: Standard deviation of the parameter noise
+    :param noise_std: Standard deviation of the parameter noise, or a range ``(low, high)`` to draw
+        it from log-uniformly for each exploration policy
     :param epsilon: Probability of exploring with the unperturbed actor
     :param random_policy_prob: Probability of exploring with a freshly initialised network
     :param n_actors: Number of actors sharing the critic
@@ -87,7 +89,7 @@ class PCAC(BasePCVF):
         critic_steps: int = 10,
         actor_steps: int = 10,
         gamma: float = 0.99,
-        noise_std: float = 0.1,
+        noise_std: NoiseStd = 0.1,
         epsilon: float = 0.0,
         random_policy_prob: float = 0.0,
         n_actors: int = 1,
