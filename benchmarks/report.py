@@ -3,9 +3,10 @@ Write ``benchmarks/RESULTS.md`` from the committed CSVs of :mod:`benchmarks.run`
 (final evaluation, mean +/- std over seeds, IQM with a 95% stratified-bootstrap interval by
 ``rliable``, env steps, training time), the thesis's and rl-zoo3's published figures beside ours,
 learning curves (mean +/- std over seeds) against env steps and against wall-clock as PNG, and the
-ablations. ``benchmarks/RESULTS_embeddings.md``, when it exists, is appended as it is::
+ablations. ``benchmarks/RESULTS_embeddings.md``, when it exists, is appended as it is. The Pendulum-v1
+table and plot also replace the README's headline block (between ``HEADLINE_MARKERS``)::
 
-    python -m benchmarks.report [--results benchmarks/results] [--output benchmarks/RESULTS.md]
+    python -m benchmarks.report [--results benchmarks/results] [--output benchmarks/RESULTS.md] [--readme README.md]
 """
 
 import argparse
@@ -29,6 +30,8 @@ BENCHMARKS = Path(__file__).parent
 RESULTS = BENCHMARKS / "results"
 OUTPUT = BENCHMARKS / "RESULTS.md"
 EMBEDDINGS = BENCHMARKS / "RESULTS_embeddings.md"
+README = BENCHMARKS.parent / "README.md"
+HEADLINE_MARKERS = ("<!-- benchmarks.report headline: start -->", "<!-- benchmarks.report headline: end -->")
 BOOTSTRAP_REPS = 2000
 ZOO = "rl-zoo3 benchmark.md"
 # Published figures (/work/shared/ANCHORS.md); "about" figures are read off the thesis's plots (+/- 100)
@@ -290,11 +293,28 @@ def in_suite_order(env: str, algos: set[str]) -> list[str]:
     return sorted(algos, key=lambda algo: (order.index(algo) if algo in order else len(order), algo))
 
 
-def report(results: Path, output: Path, embeddings: Path) -> str:
+def update_headline(readme: Path, headline: str) -> None:
+    """
+    Replace the text between the ``HEADLINE_MARKERS`` of ``readme`` with ``headline``.
+
+    :param readme: The README
+    :param headline: Markdown
+    """
+    start, end = HEADLINE_MARKERS
+    text = readme.read_text()
+    if start not in text or end not in text:
+        raise ValueError(f"{readme} lacks the headline markers {start!r} and {end!r}")
+    before, rest = text.split(start, 1)
+    after = rest.split(end, 1)[1]
+    readme.write_text(f"{before}{start}\n{headline}\n{end}{after}")
+
+
+def report(results: Path, output: Path, embeddings: Path, readme: Optional[Path] = None) -> str:
     """
     :param results: Results folder
     :param output: The markdown file to write
     :param embeddings: Markdown appended as it is, when it exists
+    :param readme: README whose headline block gets the Pendulum-v1 table and plot (None: leave it)
     :return: The markdown written
     """
     summary = load_summary(results)
@@ -321,6 +341,14 @@ def report(results: Path, output: Path, embeddings: Path) -> str:
         algos = [algo for algo in in_suite_order(env, set(summary[summary.env == env].algo)) if suite_of(env, algo) not in ABLATIONS]
         if algos:
             parts += [f"## {env}", section(results, summary, env, algos, env, output)]
+            if env == PENDULUM and readme is not None:
+                plot_path = results / "plots" / f"{env}_env_steps.png"
+                update_headline(
+                    readme,
+                    f"{env}, written by `python -m benchmarks.report` on {datetime.date.today().isoformat()} from the runs in "
+                    f"`benchmarks/RESULTS.md` (commands, seeds, budgets and dates there):\n\n"
+                    f"{table(results, summary, env, algos)}\n\n![{env} against env steps]({os.path.relpath(plot_path, readme.parent)})",
+                )
             ratio = wall_ratio(summary, env)
             if ratio:
                 parts.append(ratio)
@@ -342,8 +370,9 @@ def main() -> None:
     parser.add_argument("--results", type=Path, default=RESULTS, help="results folder of benchmarks.run")
     parser.add_argument("--output", type=Path, default=OUTPUT, help="markdown file to write")
     parser.add_argument("--embeddings", type=Path, default=EMBEDDINGS, help="markdown appended as it is, if it exists")
+    parser.add_argument("--readme", type=Path, default=README, help="README whose headline block is replaced")
     args = parser.parse_args()
-    report(args.results, args.output, args.embeddings)
+    report(args.results, args.output, args.embeddings, args.readme)
     print(f"wrote {args.output}")
 
 
