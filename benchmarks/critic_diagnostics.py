@@ -37,7 +37,7 @@ VARIANTS: dict[str, dict[str, Any]] = {
     "recency": dict(replay_sampling="recency"),
 }
 COLUMNS = [
-    "variant", "seed", "env_steps", "sigma", "n_policies", "true_mean", "pred_mean", "mean_abs_error", "spearman",
+    "variant", "seed", "env_steps", "start_states", "ascent_steps", "sigma", "n_policies", "true_mean", "pred_mean", "mean_abs_error", "spearman",
     "actor_true", "actor_pred", "ascent_true_change", "ascent_pred_change", "date",
 ]  # fmt: skip
 
@@ -148,6 +148,8 @@ def run(variant: str, seed: int, timesteps: int, n_policies: int, start_states: 
                 variant=variant,
                 seed=seed,
                 env_steps=model.num_timesteps,
+                start_states=start_states,
+                ascent_steps=ascent_steps,
                 sigma=sigma,
                 n_policies=n_policies,
                 true_mean=round(float(true.mean()), 1),

@@ -293,6 +293,36 @@ def in_suite_order(env: str, algos: set[str]) -> list[str]:
     return sorted(algos, key=lambda algo: (order.index(algo) if algo in order else len(order), algo))
 
 
+def critic_diagnostics(path: Path) -> str:
+    """
+    :param path: ``critic_diagnostics.csv`` of :mod:`benchmarks.critic_diagnostics`
+    :return: Its rows as a markdown table, with the command that wrote them
+    """
+    rows = pd.read_csv(path)
+    header = ["variant", "seed", "env steps", "sigma", "true return of the perturbed", "critic's value", "rank corr.",
+              "actor: true / critic", "after actor steps on the frozen critic: true / critic change", "date"]  # fmt: skip
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for row in rows.itertuples():
+        lines.append(
+            f"| `{row.variant}` | {row.seed} | {steps_text(row.env_steps)} | {row.sigma} | {row.true_mean:.1f} | "
+            f"{row.pred_mean:.1f} | {row.spearman:.2f} | {row.actor_true:.1f} / {row.actor_pred:.1f} | "
+            f"{row.ascent_true_change:+.1f} / {row.ascent_pred_change:+.1f} | {row.date} |"
+        )
+    variants = " ".join(dict.fromkeys(rows.variant))
+    seeds = " ".join(str(seed) for seed in sorted(set(rows.seed)))
+    command = (
+        f"`python -m benchmarks.critic_diagnostics --variants {variants} --seeds {seeds} "
+        f"--timesteps {int(rows.env_steps.iloc[0])} --policies {int(rows.n_policies.iloc[0])} "
+        f"--start-states {int(rows.start_states.iloc[0])} --ascent-steps {int(rows.ascent_steps.iloc[0])}`"
+    )
+    return (
+        f"{command}: State PCAC trained, then frozen; discounted returns from fixed start states of the actor "
+        "and of perturbations theta + sigma * N(0, I) (0.1 is the thesis's exploration noise), the critic's values "
+        "there, their rank correlation across the perturbations, and the change of the actor's true and predicted "
+        "return after the actor steps on the frozen critic.\n\n" + "\n".join(lines)
+    )
+
+
 def update_headline(readme: Path, headline: str) -> None:
     """
     Replace the text between the ``HEADLINE_MARKERS`` of ``readme`` with ``headline``.
@@ -358,6 +388,9 @@ def report(results: Path, output: Path, embeddings: Path, readme: Optional[Path]
         if labels:
             parts += [f"## Ablation `{suite}` ({env})", ABLATION_PUBLISHED[suite],
                       section(results, summary, env, labels, suite, output, actors=suite == "ablation-actors")]  # fmt: skip
+    if (results / "critic_diagnostics.csv").exists():
+        parts += ["## What State PCAC's critic knows about the actor's neighbourhood (Pendulum-v1)",
+                  critic_diagnostics(results / "critic_diagnostics.csv")]  # fmt: skip
     if embeddings.exists():
         parts.append(embeddings.read_text().strip())
     text = "\n\n".join(parts) + "\n"

@@ -65,3 +65,21 @@ def test_run_writes_one_row_per_sigma():
         assert -1.0 <= row["spearman"] <= 1.0
         # Pendulum's reward is in [-16.3, 0]: discounted returns lie in [-16.3 / (1 - gamma), 0]
         assert -1630 <= row["true_mean"] <= 0 and -1630 <= row["actor_true"] <= 0
+
+
+def test_report_tabulates_the_diagnostics(tmp_path):
+    import csv
+
+    from benchmarks import report
+    from benchmarks.critic_diagnostics import COLUMNS
+
+    rows = run("thesis", seed=0, timesteps=400, n_policies=3, start_states=2, ascent_steps=2)
+    path = tmp_path / "critic_diagnostics.csv"
+    with open(path, "w", newline="") as file:
+        writer = csv.DictWriter(file, fieldnames=COLUMNS)
+        writer.writeheader()
+        writer.writerows(rows)
+    text = report.critic_diagnostics(path)
+    assert "--variants thesis --seeds 0 --timesteps 400 --policies 3 --start-states 2 --ascent-steps 2" in text
+    assert len([line for line in text.splitlines() if line.startswith("| `thesis` |")]) == len(SIGMAS)
+    assert f"{rows[0]['actor_true']:.1f} / {rows[0]['actor_pred']:.1f}" in text
