@@ -65,7 +65,8 @@ ABLATION_PUBLISHED = {
     "ablation-actors": "Thesis Fig. 15 (Pendulum-v0): returns rise and their spread shrinks with the number of actors, "
     "8-16 actors about -200 (best actor); Fig. 16: the mean over actors does not improve.",
     "ablation-pcac": "Not in the thesis: State PCAC at the thesis's settings (`pcac`) against one change each "
-    "(`benchmarks/suites.py`, `PCAC_CHANGES`): `time_feature` (sb3-contrib's TimeFeatureWrapper tells policy and "
+    "(`benchmarks/suites.py`, `PCAC_CHANGES`): `normalized` (observations standardised by VecNormalize for policy "
+    "and critic, Monte Carlo targets by running statistics, as the thesis's published code does), `time_feature` (sb3-contrib's TimeFeatureWrapper tells policy and "
     "critic the time left, so Monte Carlo targets of late states are no longer truncated without notice), `recency` "
     "(policies sampled with weight (1/age)^1.1, Faccio et al. 2022), `noise_range` (parameter-noise scale drawn "
     "log-uniformly from [0.01, 0.3] per exploration policy instead of 0.1, so the critic also sees the actor's own "

@@ -49,7 +49,10 @@ class Spec:
 TIME_FEATURE = {"env_wrapper": "'sb3_contrib.common.wrappers.TimeFeatureWrapper'"}
 RECENCY = {"replay_sampling": "'recency'"}
 NOISE_RANGE = {"noise_std": "(0.01, 0.3)"}
+# What the thesis's code does (replay buffer and environment handler): observations and targets standardised
+NORMALIZED = {"normalize": "dict(norm_obs=True, norm_reward=False)", "normalize_targets": "True"}
 PCAC_CHANGES = {
+    "normalized": NORMALIZED,
     "time_feature": TIME_FEATURE,
     "recency": RECENCY,
     "noise_range": NOISE_RANGE,
