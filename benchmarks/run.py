@@ -22,6 +22,7 @@ the runner (Ctrl-C, SIGTERM) stops its training processes.
 import argparse
 import csv
 import datetime
+import fcntl
 import io
 import os
 import shutil
@@ -121,16 +122,20 @@ def write_atomically(path: Path, text: str) -> None:
 
 def append_summary(path: Path, row: dict[str, object]) -> None:
     """
-    Add one row to ``summary.csv``, rewriting it atomically.
+    Add one row to ``summary.csv``, rewriting it atomically, under a lock so that runners started in
+    parallel (one per shell) keep each other's rows.
 
     :param path: The summary file
     :param row: The row (``SUMMARY_COLUMNS``)
     """
-    buffer = io.StringIO()
-    writer = csv.DictWriter(buffer, fieldnames=SUMMARY_COLUMNS, lineterminator="\n")
-    writer.writeheader()
-    writer.writerows([*read_csv(path), row])
-    write_atomically(path, buffer.getvalue())
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with open(path.with_name(path.name + ".lock"), "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        buffer = io.StringIO()
+        writer = csv.DictWriter(buffer, fieldnames=SUMMARY_COLUMNS, lineterminator="\n")
+        writer.writeheader()
+        writer.writerows([*read_csv(path), row])
+        write_atomically(path, buffer.getvalue())
 
 
 def matched_wall(spec: Spec, rows: list[dict[str, str]]) -> Optional[float]:

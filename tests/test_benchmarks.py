@@ -215,3 +215,23 @@ def test_report_replaces_only_the_readme_headline_block(tmp_path):
 def test_iqm_interval_brackets_the_point():
     iqm, low, high = report.iqm_interval(np.array([-150.0, -160.0, -170.0, -900.0, -155.0]))
     assert low <= iqm <= high and -170.0 <= iqm <= -150.0
+
+
+def _append_rows(path: Path, worker: int) -> None:
+    for index in range(25):
+        append_summary(path, dict(env="Pendulum-v1", algo=f"w{worker}", seed=index, env_steps=1, wall_s=1.0,
+                                  eval_mean=-1.0, eval_std=0.0, eval_episodes=1, date="2026-12-13"))  # fmt: skip
+
+
+def test_parallel_runners_keep_each_others_summary_rows(tmp_path):
+    import multiprocessing
+
+    path = tmp_path / "summary.csv"
+    context = multiprocessing.get_context("spawn")
+    workers = [context.Process(target=_append_rows, args=(path, worker)) for worker in range(2)]
+    for worker in workers:
+        worker.start()
+    for worker in workers:
+        worker.join()
+    rows = read_csv(path)
+    assert sorted((row["algo"], int(row["seed"])) for row in rows) == sorted((f"w{w}", i) for w in range(2) for i in range(25))
