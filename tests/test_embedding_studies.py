@@ -110,6 +110,26 @@ def test_probe_runs(tmp_path):
     assert (tmp_path / "probes_400.png").exists()
 
 
+def test_probes_of_a_saved_model_and_its_initial_probes(tmp_path):
+    from stable_baselines3.common.env_util import make_vec_env
+
+    from sb3_pcvf.zoo import PCVF_ALGOS
+
+    model = PCVF_ALGOS["cmp_ss_pcac"]("MlpPolicy", make_vec_env("Pendulum-v1", seed=3), seed=3, embedding_kwargs=dict(n_probes=6),
+                                      policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16])))  # fmt: skip
+    initial = probes.probe_states(model.critic.embedding)
+    model.learn(1000)
+    model.save(tmp_path / "model.zip")
+    row = probes.run_saved("cmp-run", "cmp_ss_pcac", tmp_path / "model.zip", 1, tmp_path)
+    with np.load(tmp_path / "probes" / "cmp-run_seed3_1000.npz") as data:
+        np.testing.assert_array_equal(data["before"], initial)
+        np.testing.assert_array_equal(data["after"], probes.probe_states(model.critic.embedding))
+    assert not np.array_equal(initial, probes.probe_states(model.critic.embedding))
+    assert row["config"] == "cmp-run" and row["seed"] == 3 and row["env_steps"] == 1000 and row["wall_s"] == ""
+    probes.plot(tmp_path, 1000, 3, configs=["cmp-run"], name="probes_cmp-run.png")
+    assert (tmp_path / "probes_cmp-run.png").exists()
+
+
 def test_zero_shot(tmp_path, monkeypatch):
     monkeypatch.setattr(zero_shot, "CHECKPOINTS", (0, 3))
     rows = zero_shot.study(0, 600, n_inits=2, top_k=2, eval_episodes=1, learning_rate=1e-3, cache_dir=tmp_path)

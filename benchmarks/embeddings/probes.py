@@ -18,6 +18,12 @@ distance a probe moved. Finished runs are skipped, so the script resumes::
 
     python -m benchmarks.embeddings.probes --timesteps 100000 --seeds 0 1 --configs fingerprint-128 random_probes-128
     python -m benchmarks.embeddings.probes --plot --timesteps 100000
+
+A model trained elsewhere (a run of :mod:`benchmarks.run` that learned the task) is read instead of
+trained with ``--saved-model`` (its initial probes are rebuilt from its saved seed, see :func:`run_saved`)::
+
+    python -m benchmarks.embeddings.probes --saved-model logs/benchmarks/Pendulum-v1/cmp_ss_pcac/seed1/cmp_ss_pcac/Pendulum-v1_1/Pendulum-v1.zip \\
+        --algo cmp_ss_pcac --label cmp_ss_pcac-run
 """
 
 import argparse
@@ -25,7 +31,7 @@ import csv
 import datetime
 import time
 from pathlib import Path
-from typing import Any
+from typing import Any, Optional
 
 import numpy as np
 
@@ -75,7 +81,6 @@ def run(config: str, seed: int, timesteps: int, eval_episodes: int, output_dir: 
     """
     import torch as th
     from stable_baselines3.common.env_util import make_vec_env
-    from stable_baselines3.common.evaluation import evaluate_policy
 
     from sb3_pcvf import PCAC
 
@@ -87,18 +92,75 @@ def run(config: str, seed: int, timesteps: int, eval_episodes: int, output_dir: 
     start = time.perf_counter()
     model.learn(timesteps)
     wall = time.perf_counter() - start
+    return probe_row(config, embedding, model, before, wall, eval_episodes, output_dir)
+
+
+def run_saved(label: str, algo: str, model_path: Path, eval_episodes: int, output_dir: Path) -> dict[str, Any]:
+    """
+    The probe states of a model trained elsewhere (a :mod:`benchmarks.run` run through the zoo):
+    the learned ones from the saved model; the initial ones by building the model's networks again
+    from its saved seed and options, which draws the same initial probes (``_setup_model`` seeds
+    every generator before it builds the networks).
+
+    :param label: Name of the run in ``probes.csv`` (its ``config``)
+    :param algo: The zoo key of the saved model (``sb3_pcvf.zoo.PCVF_ALGOS``)
+    :param model_path: The saved model (``.zip``)
+    :param eval_episodes: Deterministic evaluation episodes
+    :param output_dir: Folder of ``probes/``
+    :return: The CSV row (``wall_s`` empty: the training time is the run's own)
+    """
+    import gymnasium as gym
+    import torch as th
+
+    from sb3_pcvf.zoo import PCVF_ALGOS
+
+    th.set_num_threads(1)
+    model = PCVF_ALGOS[algo].load(model_path, env=gym.make(ENV_ID))
     after = probe_states(model.critic.embedding)
-    mean, std = evaluate_policy(model, make_vec_env(ENV_ID, seed=seed + 10_000), n_eval_episodes=eval_episodes)
+    initial = PCVF_ALGOS[algo].load(model_path, env=gym.make(ENV_ID))
+    initial._setup_model()
+    before = probe_states(initial.critic.embedding)
+    return probe_row(label, model.embedding, model, before, None, eval_episodes, output_dir, after=after)
+
+
+def probe_row(
+    config: str,
+    embedding: str,
+    model: Any,
+    before: np.ndarray,
+    wall: Optional[float],
+    eval_episodes: int,
+    output_dir: Path,
+    after: Optional[np.ndarray] = None,
+) -> dict[str, Any]:
+    """
+    Evaluate ``model``, save its probe states before and after training, and make the CSV row.
+
+    :param config: Name of the run
+    :param embedding: Embedding name
+    :param model: The trained model
+    :param before: Probe states before training
+    :param wall: Training time in seconds (None: unknown)
+    :param eval_episodes: Deterministic evaluation episodes
+    :param output_dir: Folder of ``probes/``
+    :param after: Probe states after training (default: those of ``model``)
+    :return: The CSV row
+    """
+    from stable_baselines3.common.env_util import make_vec_env
+    from stable_baselines3.common.evaluation import evaluate_policy
+
+    after = probe_states(model.critic.embedding) if after is None else after
+    mean, std = evaluate_policy(model, make_vec_env(ENV_ID, seed=model.seed + 10_000), n_eval_episodes=eval_episodes)
     (output_dir / "probes").mkdir(parents=True, exist_ok=True)
-    np.savez(output_dir / "probes" / f"{config}_seed{seed}_{timesteps}.npz", before=before, after=after)
+    np.savez(output_dir / "probes" / f"{config}_seed{model.seed}_{model.num_timesteps}.npz", before=before, after=after)
     reachable = near_circle(after) & (np.abs(after[:, 2]) <= MAX_SPEED)
     return dict(
         config=config,
         embedding=embedding,
         n_probes=len(after),
-        seed=seed,
+        seed=model.seed,
         env_steps=model.num_timesteps,
-        wall_s=round(wall, 1),
+        wall_s="" if wall is None else round(wall, 1),
         eval_mean=round(float(mean), 1),
         eval_std=round(float(std), 1),
         eval_episodes=eval_episodes,
@@ -110,21 +172,23 @@ def run(config: str, seed: int, timesteps: int, eval_episodes: int, output_dir: 
     )
 
 
-def plot(output_dir: Path, timesteps: int, seed: int = 0) -> None:
+def plot(output_dir: Path, timesteps: int, seed: int = 0, configs: Optional[list[str]] = None, name: Optional[str] = None) -> None:
     """
     Probe states before (gray) and after (coloured by angular velocity) training, in the (cos, sin)
-    plane with the unit circle, one panel per config with a saved run (``probes_<timesteps>.png``).
+    plane with the unit circle, one panel per config with a saved run.
 
     :param output_dir: Folder of ``probes/``
     :param timesteps: Training budget of the runs to show
     :param seed: Seed of the runs to show
+    :param configs: Names of the runs to show (default: ``CONFIGS``)
+    :param name: File name of the plot (default: ``probes_<timesteps>.png``)
     """
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    runs = [(config, output_dir / "probes" / f"{config}_seed{seed}_{timesteps}.npz") for config in CONFIGS]
+    runs = [(config, output_dir / "probes" / f"{config}_seed{seed}_{timesteps}.npz") for config in configs or CONFIGS]
     runs = [(config, path) for config, path in runs if path.exists()]
     n_cols = min(3, len(runs))
     n_rows = -(-len(runs) // n_cols)
@@ -150,7 +214,7 @@ def plot(output_dir: Path, timesteps: int, seed: int = 0) -> None:
         ax.axis("off")
     axes[0][0].legend(loc="lower left", fontsize=8)
     fig.colorbar(points, ax=axes.ravel().tolist(), label="angular velocity after training (clipped to [-8, 8])", shrink=0.6)
-    fig.savefig(output_dir / f"probes_{timesteps}.png", dpi=100, bbox_inches="tight")
+    fig.savefig(output_dir / (name or f"probes_{timesteps}.png"), dpi=100, bbox_inches="tight")
     plt.close(fig)
 
 
@@ -162,9 +226,19 @@ def main() -> None:
     parser.add_argument("--eval-episodes", type=int, default=10)
     parser.add_argument("--output-dir", type=Path, default=RESULTS_DIR)
     parser.add_argument("--plot", action="store_true", help="only redraw probes_<timesteps>.png from the saved runs")
+    parser.add_argument("--saved-model", type=Path, default=None, help="instead of training: a model saved by the zoo")
+    parser.add_argument("--algo", default=None, help="zoo key of --saved-model")
+    parser.add_argument("--label", default=None, help="name of --saved-model's run in probes.csv")
     args = parser.parse_args()
+    results = args.output_dir / "probes.csv"
+    if args.saved_model is not None:
+        if args.algo is None or args.label is None:
+            parser.error("--saved-model needs --algo and --label")
+        row = run_saved(args.label, args.algo, args.saved_model, args.eval_episodes, args.output_dir)
+        append_row(results, row)
+        plot(args.output_dir, row["env_steps"], row["seed"], configs=[args.label], name=f"probes_{args.label}.png")
+        return
     if not args.plot:
-        results = args.output_dir / "probes.csv"
         done = set()
         if results.exists():
             with open(results) as file:
@@ -173,15 +247,22 @@ def main() -> None:
             for config in args.configs:
                 if (config, seed, args.timesteps) in done:
                     continue
-                row = run(config, seed, args.timesteps, args.eval_episodes, args.output_dir)
-                is_new = not results.exists()
-                with open(results, "a", newline="") as file:
-                    writer = csv.DictWriter(file, fieldnames=COLUMNS)
-                    if is_new:
-                        writer.writeheader()
-                    writer.writerow(row)
-                print(row, flush=True)
+                append_row(results, run(config, seed, args.timesteps, args.eval_episodes, args.output_dir))
     plot(args.output_dir, args.timesteps, seed=args.seeds[0])
+
+
+def append_row(results: Path, row: dict[str, Any]) -> None:
+    """
+    :param results: ``probes.csv``
+    :param row: One row of it, appended (and printed)
+    """
+    is_new = not results.exists()
+    with open(results, "a", newline="") as file:
+        writer = csv.DictWriter(file, fieldnames=COLUMNS)
+        if is_new:
+            writer.writeheader()
+        writer.writerow(row)
+    print(row, flush=True)
 
 
 if __name__ == "__main__":

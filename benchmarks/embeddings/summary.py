@@ -51,7 +51,7 @@ def probes_table(path: Path) -> str:
         lines.append(
             f"| {row.config} | {row.seed} | {row.env_steps} | {row.eval_mean:.1f} ± {row.eval_std:.1f} | "
             f"{row.frac_circle_before:.3f} | {row.frac_circle_after:.3f} | {row.frac_reachable_after:.3f} | "
-            f"{row.mean_shift:.3f} | {row.wall_s:.0f} |"
+            f"{row.mean_shift:.3f} | {'-' if pd.isna(row.wall_s) else f'{row.wall_s:.0f}'} |"
         )
     lines += ["", "| config | env steps | seeds | mean eval return over seeds (± std) |", "|---|---|---|---|"]
     for (config, steps), group in frame.groupby(["config", "env_steps"]):
