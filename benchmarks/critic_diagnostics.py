@@ -27,6 +27,8 @@ from typing import Any
 
 import numpy as np
 
+from benchmarks.results_csv import append_rows
+
 RESULTS = Path(__file__).parent / "results" / "critic_diagnostics.csv"
 ENV_ID = "Pendulum-v1"
 SIGMAS = (0.03, 0.1, 0.3)
@@ -181,18 +183,12 @@ def main() -> None:
     if args.output.exists():
         with open(args.output) as file:
             done = {(row["variant"], int(row["seed"]), int(row["env_steps"])) for row in csv.DictReader(file)}
-    args.output.parent.mkdir(parents=True, exist_ok=True)
     for seed in args.seeds:
         for variant in args.variants:
             if (variant, seed, args.timesteps) in done:
                 continue
             rows = run(variant, seed, args.timesteps, args.policies, args.start_states, args.ascent_steps)
-            is_new = not args.output.exists()
-            with open(args.output, "a", newline="") as file:
-                writer = csv.DictWriter(file, fieldnames=COLUMNS)
-                if is_new:
-                    writer.writeheader()
-                writer.writerows(rows)
+            append_rows(args.output, COLUMNS, rows)
             for row in rows:
                 print(row, flush=True)
 

@@ -22,6 +22,8 @@ import multiprocessing
 import time
 from pathlib import Path
 
+from benchmarks.results_csv import append_rows
+
 RESULTS = Path(__file__).parent / "results" / "pcac_options.csv"
 COLUMNS = ["variant", "seed", "env_steps", "wall_s", "eval_mean", "eval_std", "eval_episodes", "date"]
 VARIANTS = ("thesis", "time_feature", "normalize_targets", "normalize_obs")
@@ -93,12 +95,7 @@ def main() -> None:
     args.output.parent.mkdir(parents=True, exist_ok=True)
     with multiprocessing.get_context("spawn").Pool(args.workers) as pool:
         for row in pool.imap_unordered(_run_star, todo):
-            is_new = not args.output.exists()
-            with open(args.output, "a", newline="") as file:
-                writer = csv.DictWriter(file, fieldnames=COLUMNS)
-                if is_new:
-                    writer.writeheader()
-                writer.writerow(row)
+            append_rows(args.output, COLUMNS, [row])
             print(row, flush=True)
     summarize(args.output, args.timesteps)
 

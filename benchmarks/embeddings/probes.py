@@ -35,6 +35,8 @@ from typing import Any, Optional
 
 import numpy as np
 
+from benchmarks.results_csv import append_rows
+
 RESULTS_DIR = Path(__file__).parents[1] / "results" / "embeddings"
 ENV_ID = "Pendulum-v1"
 MAX_SPEED = 8.0
@@ -256,12 +258,7 @@ def append_row(results: Path, row: dict[str, Any]) -> None:
     :param results: ``probes.csv``
     :param row: One row of it, appended (and printed)
     """
-    is_new = not results.exists()
-    with open(results, "a", newline="") as file:
-        writer = csv.DictWriter(file, fieldnames=COLUMNS)
-        if is_new:
-            writer.writeheader()
-        writer.writerow(row)
+    append_rows(results, COLUMNS, [row])
     print(row, flush=True)
 
 

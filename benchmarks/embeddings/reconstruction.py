@@ -28,6 +28,7 @@ import torch as th
 import torch.nn.functional as F
 
 from benchmarks.embeddings.datasets import DATA_DIR, DATASETS, PolicyDataset, load_dataset, split_by_policy
+from benchmarks.results_csv import append_rows
 from sb3_pcvf.common.critics import make_mlp
 from sb3_pcvf.embeddings import PolicyEmbedding, make_embedding
 
@@ -172,15 +173,6 @@ def train_reconstruction(
     return curves, final
 
 
-def _append(path: Path, columns: list[str], rows: list[dict[str, Any]]) -> None:
-    is_new = not path.exists()
-    with open(path, "a", newline="") as file:
-        writer = csv.DictWriter(file, fieldnames=columns)
-        if is_new:
-            writer.writeheader()
-        writer.writerows(rows)
-
-
 def plot(output_dir: Path) -> None:
     """
     Figure 7: loss curves (mean and one std over runs; train solid, validation dashed) and, per run,
@@ -272,14 +264,14 @@ def main() -> None:
                     learning_rate, batch_size, args.steps, args.eval_every, seed=run,
                 )  # fmt: skip
                 key = dict(embedding=embedding, dataset=dataset_name, run=run)
-                _append(curves_path, CURVE_COLUMNS, [{**key, **row} for row in curves])
+                append_rows(curves_path, CURVE_COLUMNS, [{**key, **row} for row in curves])
                 date = datetime.date.today().isoformat()
                 rows = [
                     {**key, "split": split, "final_loss": f"{true_loss:.6g}", "mean_embedding_loss": f"{mean_loss:.6g}",
                      "steps": args.steps, "date": date}
                     for split, (true_loss, mean_loss) in final.items()
                 ]  # fmt: skip
-                _append(results, COLUMNS, rows)
+                append_rows(results, COLUMNS, rows)
                 print(f"{dataset_name} {embedding} run {run}: {final} ({time.perf_counter() - start:.0f} s)", flush=True)
     plot(args.output_dir)
 

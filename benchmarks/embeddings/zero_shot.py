@@ -23,6 +23,7 @@ import numpy as np
 import torch as th
 
 from benchmarks.embeddings.rollouts import evaluate
+from benchmarks.results_csv import append_rows
 
 RESULTS_DIR = Path(__file__).parents[1] / "results" / "embeddings"
 CACHE_DIR = Path(__file__).parents[1] / "results" / "tmp" / "embeddings"
@@ -189,12 +190,7 @@ def main() -> None:
         if (seed, args.timesteps) in done:
             continue
         rows = study(seed, args.timesteps, args.n_inits, args.top_k, args.eval_episodes, args.learning_rate, args.cache_dir)
-        is_new = not results.exists()
-        with open(results, "a", newline="") as file:
-            writer = csv.DictWriter(file, fieldnames=COLUMNS)
-            if is_new:
-                writer.writeheader()
-            writer.writerows(rows)
+        append_rows(results, COLUMNS, rows)
         for row in rows:
             if row["policy"] != "zero_shot" or row["ascent_steps"] in (0, max(CHECKPOINTS)):
                 print(row, flush=True)
