@@ -20,14 +20,13 @@ One CSV row per (variant, seed, sigma) goes to ``benchmarks/results/critic_diagn
 
 import argparse
 import copy
-import csv
 import datetime
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from benchmarks.results_csv import append_rows
+from benchmarks.results_csv import append_rows, finished_keys
 
 RESULTS = Path(__file__).parent / "results" / "critic_diagnostics.csv"
 ENV_ID = "Pendulum-v1"
@@ -179,10 +178,7 @@ def main() -> None:
     parser.add_argument("--output", type=Path, default=RESULTS)
     args = parser.parse_args()
 
-    done = set()
-    if args.output.exists():
-        with open(args.output) as file:
-            done = {(row["variant"], int(row["seed"]), int(row["env_steps"])) for row in csv.DictReader(file)}
+    done = finished_keys(args.output, lambda row: (row["variant"], int(row["seed"]), int(row["env_steps"])))
     for seed in args.seeds:
         for variant in args.variants:
             if (variant, seed, args.timesteps) in done:

@@ -22,7 +22,7 @@ import multiprocessing
 import time
 from pathlib import Path
 
-from benchmarks.results_csv import append_rows
+from benchmarks.results_csv import append_rows, finished_keys
 
 RESULTS = Path(__file__).parent / "results" / "pcac_options.csv"
 COLUMNS = ["variant", "seed", "env_steps", "wall_s", "eval_mean", "eval_std", "eval_episodes", "date"]
@@ -82,10 +82,7 @@ def main() -> None:
     parser.add_argument("--output", type=Path, default=RESULTS)
     args = parser.parse_args()
 
-    done = set()
-    if args.output.exists():
-        with open(args.output) as file:
-            done = {(row["variant"], int(row["seed"]), int(row["env_steps"])) for row in csv.DictReader(file)}
+    done = finished_keys(args.output, lambda row: (row["variant"], int(row["seed"]), int(row["env_steps"])))
     todo = [
         (variant, seed, args.timesteps, args.eval_episodes)
         for seed in args.seeds

@@ -2,7 +2,7 @@
 
 import csv
 from pathlib import Path
-from typing import Any
+from typing import Any, Callable
 
 
 def append_rows(path: Path, columns: list[str], rows: list[dict[str, Any]]) -> None:
@@ -20,3 +20,15 @@ def append_rows(path: Path, columns: list[str], rows: list[dict[str, Any]]) -> N
         if is_new:
             writer.writeheader()
         writer.writerows(rows)
+
+
+def finished_keys(path: Path, key: Callable[[dict[str, str]], tuple]) -> set[tuple]:
+    """
+    :param path: A result CSV (it may not exist yet)
+    :param key: Maps a row to the key of its run, e.g. ``(variant, seed, env_steps)``
+    :return: The keys of the runs the CSV has rows of
+    """
+    if not path.exists():
+        return set()
+    with open(path) as file:
+        return {key(row) for row in csv.DictReader(file)}

@@ -27,7 +27,6 @@ trained with ``--saved-model`` (its initial probes are rebuilt from its saved se
 """
 
 import argparse
-import csv
 import datetime
 import time
 from pathlib import Path
@@ -35,7 +34,7 @@ from typing import Any, Optional
 
 import numpy as np
 
-from benchmarks.results_csv import append_rows
+from benchmarks.results_csv import append_rows, finished_keys
 
 RESULTS_DIR = Path(__file__).parents[1] / "results" / "embeddings"
 ENV_ID = "Pendulum-v1"
@@ -241,10 +240,7 @@ def main() -> None:
         plot(args.output_dir, row["env_steps"], row["seed"], configs=[args.label], name=f"probes_{args.label}.png")
         return
     if not args.plot:
-        done = set()
-        if results.exists():
-            with open(results) as file:
-                done = {(row["config"], int(row["seed"]), int(row["env_steps"])) for row in csv.DictReader(file)}
+        done = finished_keys(results, lambda row: (row["config"], int(row["seed"]), int(row["env_steps"])))
         for seed in args.seeds:
             for config in args.configs:
                 if (config, seed, args.timesteps) in done:

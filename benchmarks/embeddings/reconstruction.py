@@ -28,7 +28,7 @@ import torch as th
 import torch.nn.functional as F
 
 from benchmarks.embeddings.datasets import DATA_DIR, DATASETS, PolicyDataset, load_dataset, split_by_policy
-from benchmarks.results_csv import append_rows
+from benchmarks.results_csv import append_rows, finished_keys
 from sb3_pcvf.common.critics import make_mlp
 from sb3_pcvf.embeddings import PolicyEmbedding, make_embedding
 
@@ -246,10 +246,7 @@ def main() -> None:
     th.set_num_threads(1)
     results, curves_path = args.output_dir / "reconstruction.csv", args.output_dir / "reconstruction_curves.csv"
     args.output_dir.mkdir(parents=True, exist_ok=True)
-    done = set()
-    if results.exists():
-        with open(results) as file:
-            done = {(row["embedding"], row["dataset"], int(row["run"]), int(row["steps"])) for row in csv.DictReader(file)}
+    done = finished_keys(results, lambda row: (row["embedding"], row["dataset"], int(row["run"]), int(row["steps"])))
     for dataset_name in args.datasets:
         dataset = load_dataset(args.data_dir / f"{dataset_name}.npz")
         is_val = split_by_policy(len(dataset.params), VAL_FRACTION, SPLIT_SEED)

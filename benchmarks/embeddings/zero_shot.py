@@ -23,7 +23,7 @@ import numpy as np
 import torch as th
 
 from benchmarks.embeddings.rollouts import evaluate
-from benchmarks.results_csv import append_rows
+from benchmarks.results_csv import append_rows, finished_keys
 
 RESULTS_DIR = Path(__file__).parents[1] / "results" / "embeddings"
 CACHE_DIR = Path(__file__).parents[1] / "results" / "tmp" / "embeddings"
@@ -182,10 +182,7 @@ def main() -> None:
     args = parser.parse_args()
     th.set_num_threads(1)
     results = args.output_dir / "zero_shot.csv"
-    done = set()
-    if results.exists():
-        with open(results) as file:
-            done = {(int(row["seed"]), int(row["timesteps"])) for row in csv.DictReader(file)}
+    done = finished_keys(results, lambda row: (int(row["seed"]), int(row["timesteps"])))
     for seed in args.seeds:
         if (seed, args.timesteps) in done:
             continue
