@@ -70,7 +70,8 @@ ABLATION_PUBLISHED = {
     "critic the time left, so Monte Carlo targets of late states are no longer truncated without notice), `recency` "
     "(policies sampled with weight (1/age)^1.1, Faccio et al. 2022), `noise_range` (parameter-noise scale drawn "
     "log-uniformly from [0.01, 0.3] per exploration policy instead of 0.1, so the critic also sees the actor's own "
-    "neighbourhood), and `combined` (all three).",
+    "neighbourhood), and `combined` (time_feature, recency and noise_range together). A variant without a row "
+    "below was not run.",
 }
 
 
