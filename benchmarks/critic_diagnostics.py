@@ -126,7 +126,8 @@ def run(variant: str, seed: int, timesteps: int, n_policies: int, start_states: 
     th.set_num_threads(1)
     model = PCAC("MlpPolicy", make_vec_env(ENV_ID, seed=seed), seed=seed, **VARIANTS[variant])
     model.learn(timesteps)
-    probe = FrozenCriticProbe(model, start_seeds=list(range(10_000, 10_000 + start_states)))
+    start_seeds = list(range(10_000, 10_000 + start_states))
+    probe = FrozenCriticProbe(model, start_seeds)
     theta = model.policy.actor_params()[0].detach().numpy().copy()
     actor_true, actor_pred = probe.true_return(theta), probe.predicted_return(theta)
 
@@ -134,9 +135,8 @@ def run(variant: str, seed: int, timesteps: int, n_policies: int, start_states: 
     for _ in range(ascent_steps):
         ascended._actor_gradient_step(-ascended._actor_values().mean(dim=1).sum())
     ascended_params = ascended.policy.actor_params()[0].detach().numpy()
-    probe.model = ascended
-    ascent_true, ascent_pred = probe.true_return(ascended_params), probe.predicted_return(ascended_params)
-    probe.model = model
+    ascended_probe = FrozenCriticProbe(ascended, start_seeds)
+    ascent_true, ascent_pred = ascended_probe.true_return(ascended_params), ascended_probe.predicted_return(ascended_params)
 
     rng = np.random.default_rng(seed)
     rows = []

@@ -265,7 +265,7 @@ def wall_ratio(summary: pd.DataFrame, env: str) -> Optional[str]:
     )
 
 
-def section(results: Path, summary: pd.DataFrame, env: str, algos: list[str], name: str, output: Path, actors: bool = False) -> str:
+def section(results: Path, summary: pd.DataFrame, env: str, algos: list[str], name: str, output: Path, table_text: str) -> str:
     """
     :param results: Results folder
     :param summary: Output of :func:`load_summary`
@@ -273,10 +273,10 @@ def section(results: Path, summary: pd.DataFrame, env: str, algos: list[str], na
     :param algos: Run labels
     :param name: File-name stem of the plots
     :param output: The markdown file (plots are linked relative to it)
-    :param actors: Add the mean over actors to the table
-    :return: The table and the two plots, in markdown
+    :param table_text: The runs' table (:func:`table`)
+    :return: The table, the commands and the two plots, in markdown
     """
-    parts = [table(results, summary, env, algos, actors), "Commands:\n\n" + commands(summary, env, algos)]
+    parts = [table_text, "Commands:\n\n" + commands(summary, env, algos)]
     for x, what in (("env_steps", "env steps"), ("wall_s", "wall-clock")):
         path = results / "plots" / f"{name}_{x}.png"
         title = f"{env}, {name} against {what}" if name != env else f"{env} against {what}"
@@ -372,14 +372,15 @@ def report(results: Path, output: Path, embeddings: Path, readme: Optional[Path]
     for env in envs:
         algos = [algo for algo in in_suite_order(env, set(summary[summary.env == env].algo)) if suite_of(env, algo) not in ABLATIONS]
         if algos:
-            parts += [f"## {env}", section(results, summary, env, algos, env, output)]
+            table_text = table(results, summary, env, algos)
+            parts += [f"## {env}", section(results, summary, env, algos, env, output, table_text)]
             if env == PENDULUM and readme is not None:
                 plot_path = results / "plots" / f"{env}_env_steps.png"
                 update_headline(
                     readme,
                     f"{env}, written by `python -m benchmarks.report` on {datetime.date.today().isoformat()} from the runs in "
                     f"`benchmarks/RESULTS.md` (commands, seeds, budgets and dates there):\n\n"
-                    f"{table(results, summary, env, algos)}\n\n![{env} against env steps]({os.path.relpath(plot_path, readme.parent)})",
+                    f"{table_text}\n\n![{env} against env steps]({os.path.relpath(plot_path, readme.parent)})",
                 )
             ratio = wall_ratio(summary, env)
             if ratio:
@@ -388,8 +389,8 @@ def report(results: Path, output: Path, embeddings: Path, readme: Optional[Path]
         env = SUITES[suite][0].env
         labels = [spec.name for spec in SUITES[suite] if spec.name in set(summary[summary.env == env].algo)]
         if labels:
-            parts += [f"## Ablation `{suite}` ({env})", ABLATION_PUBLISHED[suite],
-                      section(results, summary, env, labels, suite, output, actors=suite == "ablation-actors")]  # fmt: skip
+            table_text = table(results, summary, env, labels, actors=suite == "ablation-actors")
+            parts += [f"## Ablation `{suite}` ({env})", ABLATION_PUBLISHED[suite], section(results, summary, env, labels, suite, output, table_text)]
     if (results / "critic_diagnostics.csv").exists():
         parts += ["## What State PCAC's critic knows about the actor's neighbourhood (Pendulum-v1)",
                   critic_diagnostics(results / "critic_diagnostics.csv")]  # fmt: skip

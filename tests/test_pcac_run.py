@@ -138,5 +138,5 @@ def test_normalized_targets_follow_stored_returns(value_input):
     # RunningMeanStd starts from a prior of weight 1e-4: negligible after 10 episodes
     np.testing.assert_allclose(model.target_rms.mean, targets.mean(), rtol=1e-3)
     np.testing.assert_allclose(model.target_rms.var, targets.var(), rtol=5e-2)
-    scaled = model._scaled_targets(model.replay_buffer.sample(256).data["target"]).numpy()
+    scaled = model._critic_targets(model.replay_buffer.sample(256)).numpy()
     assert abs(scaled.mean()) < 0.5 and 0.5 < scaled.std() < 1.5

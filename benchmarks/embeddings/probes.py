@@ -117,11 +117,10 @@ def run_saved(label: str, algo: str, model_path: Path, eval_episodes: int, outpu
 
     th.set_num_threads(1)
     model = PCVF_ALGOS[algo].load(model_path, env=gym.make(ENV_ID))
-    after = probe_states(model.critic.embedding)
     initial = PCVF_ALGOS[algo].load(model_path, env=gym.make(ENV_ID))
     initial._setup_model()
     before = probe_states(initial.critic.embedding)
-    return probe_row(label, model.embedding, model, before, None, eval_episodes, output_dir, after=after)
+    return probe_row(label, model.embedding, model, before, None, eval_episodes, output_dir)
 
 
 def probe_row(
@@ -132,7 +131,6 @@ def probe_row(
     wall: Optional[float],
     eval_episodes: int,
     output_dir: Path,
-    after: Optional[np.ndarray] = None,
 ) -> dict[str, Any]:
     """
     Evaluate ``model``, save its probe states before and after training, and make the CSV row.
@@ -144,13 +142,12 @@ def probe_row(
     :param wall: Training time in seconds (None: unknown)
     :param eval_episodes: Deterministic evaluation episodes
     :param output_dir: Folder of ``probes/``
-    :param after: Probe states after training (default: those of ``model``)
     :return: The CSV row
     """
     from stable_baselines3.common.env_util import make_vec_env
     from stable_baselines3.common.evaluation import evaluate_policy
 
-    after = probe_states(model.critic.embedding) if after is None else after
+    after = probe_states(model.critic.embedding)
     mean, std = evaluate_policy(model, make_vec_env(ENV_ID, seed=model.seed + 10_000), n_eval_episodes=eval_episodes)
     (output_dir / "probes").mkdir(parents=True, exist_ok=True)
     np.savez(output_dir / "probes" / f"{config}_seed{model.seed}_{model.num_timesteps}.npz", before=before, after=after)

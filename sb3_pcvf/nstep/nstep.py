@@ -13,7 +13,6 @@ from sb3_pcvf.pbvf.bootstrapped import BootstrappedPCAC
 from sb3_pcvf.pbvf.policies import BootstrappedPolicy
 
 
-
 class NStepPCAC(BootstrappedPCAC):
     """
     N-step Policy-Conditioned Actor Critic (Griesbach 2022, section 5.1, Algorithm 2).

@@ -10,7 +10,6 @@ from sb3_pcvf.common.policies import PCVFPolicy
 from sb3_pcvf.pcac import PCAC
 
 
-
 class PSSVF(PCAC):
     """
     Parameter-Based Start State Value Function (Faccio et al. 2021, "Parameter-Based Value Functions").

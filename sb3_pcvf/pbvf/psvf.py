@@ -10,7 +10,6 @@ from sb3_pcvf.pbvf.bootstrapped import BootstrappedPCAC
 from sb3_pcvf.pbvf.policies import BootstrappedPolicy
 
 
-
 class PSVF(BootstrappedPCAC):
     """
     Parameter-Based State Value Function (Faccio et al. 2021, "Parameter-Based Value Functions").

@@ -17,7 +17,6 @@ from sb3_pcvf.common.returns import discounted_returns_to_go
 from sb3_pcvf.embeddings import check_embedding
 
 
-
 class PCAC(BasePCVF):
     """
     Policy-Conditioned Actor Critic (Griesbach 2022, "Improving Policy-Conditioned Value Functions").
@@ -196,13 +195,7 @@ class PCAC(BasePCVF):
         :return: The critic's regression targets: the stored Monte Carlo returns, standardised if
             ``normalize_targets``
         """
-        return self._scaled_targets(batch.data["target"])
-
-    def _scaled_targets(self, targets: th.Tensor) -> th.Tensor:
-        """
-        :param targets: Monte Carlo returns
-        :return: The critic's regression targets (standardised if ``normalize_targets``)
-        """
+        targets = batch.data["target"]
         if not self.normalize_targets:
             return targets
         return (targets - float(self.target_rms.mean)) / float(np.sqrt(self.target_rms.var + 1e-8))
