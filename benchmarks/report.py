@@ -72,6 +72,16 @@ ABLATION_PUBLISHED = {
     "log-uniformly from [0.01, 0.3] per exploration policy instead of 0.1, so the critic also sees the actor's own "
     "neighbourhood), and `combined` (time_feature, recency and noise_range together). A variant without a row "
     "below was not run.",
+    "ablation-comparing": "Proposed in thesis 5.2, not run there: Comparing Start State PCAC at the thesis's settings "
+    "(`cmp_ss_pcac`, Table 6) against one change each (`benchmarks/suites.py`, `COMPARING_CHANGES`): `symmetric` "
+    "(an antisymmetric pair critic, f(a, b) = 1 - f(b, a) by construction), `margin` (equation 14: a win needs a lead "
+    "of more than 10 in discounted start-state return, else the target is 0), `bce` (the actor minimises the "
+    "cross-entropy of winning instead of maximising the logit) and `noise_range` (parameter-noise scale drawn "
+    "log-uniformly from [0.01, 0.3] per exploration policy instead of 0.2). A variant without a row below was not run.",
+    "ablation-probes": "The probe questions of the embedding study (issue 6; thesis 4.5 and 6): Comparing Start State "
+    "PCAC with 256 learned probe states (`cmp_ss_pcac`, Table 6) against 10 learned probes (`probes10`; thesis 4.5 "
+    "reports that 10 probes suffice to solve Pendulum with State PCAC) and 256 probes drawn once from a standard "
+    "normal and frozen (`random_probes`, the thesis's closing suggestion). A variant without a row below was not run.",
 }
 
 

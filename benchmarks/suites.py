@@ -59,6 +59,21 @@ PCAC_CHANGES = {
     "combined": {**TIME_FEATURE, **RECENCY, **NOISE_RANGE},
 }
 
+# Comparing Start State PCAC (key "cmp_ss_pcac", thesis Table 6) against the improvements thesis 5.2 proposes and one
+# of the State PCAC changes; margin in units of the discounted start-state return (about -50 to -700 on Pendulum)
+COMPARING_CHANGES = {
+    "symmetric": {"symmetric": "True"},
+    "margin": {"margin": "10.0"},
+    "bce": {"actor_loss": "'bce'"},
+    "noise_range": NOISE_RANGE,
+}
+# The probe questions of the embedding study (issue 6): 10 learned probes instead of 256, and 256 probes drawn once
+# and frozen (thesis section 6), both on Comparing Start State PCAC, the variant that solves Pendulum here
+PROBE_CHANGES = {
+    "probes10": {"embedding_kwargs": "dict(n_probes=10)"},
+    "random_probes": {"embedding": "'random_probes'"},
+}
+
 ZOO_PENDULUM_BUDGETS = {"td3": 20_000, "ddpg": 20_000, "sac": 20_000, "ppo": 100_000, "ars": 2_000_000}
 
 SUITES: dict[str, list[Spec]] = {
@@ -80,8 +95,16 @@ SUITES: dict[str, list[Spec]] = {
         Spec(PENDULUM, "pcac", 1_000_000, seeds=3),
         *(Spec(PENDULUM, "pcac", 1_000_000, label=f"pcac-{name}", params=params, seeds=3) for name, params in PCAC_CHANGES.items()),
     ],
+    "ablation-comparing": [
+        Spec(PENDULUM, "cmp_ss_pcac", 1_000_000, seeds=3),
+        *(Spec(PENDULUM, "cmp_ss_pcac", 1_000_000, label=f"cmp_ss_pcac-{name}", params=params, seeds=3) for name, params in COMPARING_CHANGES.items()),
+    ],
+    "ablation-probes": [
+        Spec(PENDULUM, "cmp_ss_pcac", 1_000_000, seeds=3),
+        *(Spec(PENDULUM, "cmp_ss_pcac", 1_000_000, label=f"cmp_ss_pcac-{name}", params=params, seeds=3) for name, params in PROBE_CHANGES.items()),
+    ],
 }
-ABLATIONS = ("ablation-nstep", "ablation-actors", "ablation-pcac")
+ABLATIONS = ("ablation-nstep", "ablation-actors", "ablation-pcac", "ablation-comparing", "ablation-probes")
 
 
 def find_spec(env: str, label: str) -> Optional[Spec]:

@@ -1,5 +1,6 @@
 """The benchmark runner, its evaluation callback and the report generator, on tiny runs and fake CSVs."""
 
+import argparse
 import csv
 import os
 import signal
@@ -14,10 +15,14 @@ import pytest
 pytest.importorskip("rl_zoo3", reason="the zoo extra is not installed: pip install -e .[zoo]")
 pytest.importorskip("rliable", reason="the bench extra is not installed: pip install -e .[bench]")
 
+from rl_zoo3.utils import StoreDict  # noqa: E402
+
 from benchmarks import report  # noqa: E402
 from benchmarks.evaluation import CURVE_COLUMNS, TimedEvalCallback  # noqa: E402
 from benchmarks.run import SUMMARY_COLUMNS, Run, append_summary, matched_wall, read_csv  # noqa: E402
 from benchmarks.suites import SUITES, Spec  # noqa: E402
+from sb3_pcvf.exp_manager import PCVFExperimentManager  # noqa: E402
+from sb3_pcvf.zoo import register  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 # Tiny networks and few gradient steps: the runner, not the learning, is under test
@@ -81,6 +86,29 @@ def test_stopped_runner_stops_its_run_and_records_nothing(tmp_path):
     # The next start wipes the stale logs and trains from scratch
     run_runner(tmp_path)
     assert [int(r["env_steps"]) for r in read_csv(curve)] == [0, 200, 400]
+
+
+ABLATION_SPECS = [spec for specs in SUITES.values() for spec in specs if spec.params]
+
+
+@pytest.mark.parametrize("spec", ABLATION_SPECS, ids=[spec.name for spec in ABLATION_SPECS])
+def test_every_ablation_change_reaches_the_model(tmp_path, monkeypatch, spec):
+    monkeypatch.chdir(tmp_path)
+    register()
+    parser = argparse.ArgumentParser()
+    parser.add_argument("-params", nargs="+", action=StoreDict, default={})
+    params = parser.parse_args(["-params", *(f"{name}:{value}" for name, value in spec.params.items())]).params
+    manager = PCVFExperimentManager(
+        argparse.Namespace(), spec.key, spec.env, str(tmp_path), hyperparams=params, eval_freq=-1, n_timesteps=1000, seed=0, verbose=0, device="cpu"
+    )
+    model, _ = manager.setup_experiment()
+    for name, value in params.items():
+        if name == "embedding_kwargs":
+            assert all(model.embedding_kwargs[key] == option for key, option in value.items())
+        elif name in ("normalize", "env_wrapper"):
+            assert manager.normalize if name == "normalize" else manager.env_wrapper is not None
+        else:
+            assert getattr(model, name) == value, name
 
 
 def test_summary_append_keeps_whole_rows(tmp_path):
