@@ -78,6 +78,10 @@ ABLATION_PUBLISHED = {
     "of more than 10 in discounted start-state return, else the target is 0), `bce` (the actor minimises the "
     "cross-entropy of winning instead of maximising the logit) and `noise_range` (parameter-noise scale drawn "
     "log-uniformly from [0.01, 0.3] per exploration policy instead of 0.2). A variant without a row below was not run.",
+    "ablation-comparing-2M": "Not in the thesis: Comparing Start State PCAC at 2M steps (`cmp_ss_pcac-2M`, Table 6) "
+    "against the same with the actor's learning rate decayed linearly from 1e-4 to 0 over the budget (`lin_lr`, "
+    "the zoo's `lin_1e-4` schedule; the critic's stays constant), to settle the late swings of the returns. "
+    "A variant without a row below was not run.",
     "ablation-probes": "The probe questions of the embedding study (issue 6; thesis 4.5 and 6): Comparing Start State "
     "PCAC with 256 learned probe states (`cmp_ss_pcac`, Table 6) against 10 learned probes (`probes10`; thesis 4.5 "
     "reports that 10 probes suffice to solve Pendulum with State PCAC) and 256 probes drawn once from a standard "

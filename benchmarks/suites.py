@@ -74,6 +74,10 @@ PROBE_CHANGES = {
     "random_probes": {"embedding": "'random_probes'"},
 }
 
+# The actor's learning rate decayed linearly to 0 over the budget (the zoo's "lin_" schedule), so that the late swings
+# of Comparing Start State PCAC's returns (several hundred between evaluations, thesis Fig. 14) settle by the end
+LINEAR_ACTOR_LR = {"learning_rate": "'lin_1e-4'"}
+
 ZOO_PENDULUM_BUDGETS = {"td3": 20_000, "ddpg": 20_000, "sac": 20_000, "ppo": 100_000, "ars": 2_000_000}
 
 SUITES: dict[str, list[Spec]] = {
@@ -99,12 +103,16 @@ SUITES: dict[str, list[Spec]] = {
         Spec(PENDULUM, "cmp_ss_pcac", 1_000_000, seeds=3),
         *(Spec(PENDULUM, "cmp_ss_pcac", 1_000_000, label=f"cmp_ss_pcac-{name}", params=params, seeds=3) for name, params in COMPARING_CHANGES.items()),
     ],
+    "ablation-comparing-2M": [
+        Spec(PENDULUM, "cmp_ss_pcac", 2_000_000, label="cmp_ss_pcac-2M"),
+        Spec(PENDULUM, "cmp_ss_pcac", 2_000_000, label="cmp_ss_pcac-lin_lr-2M", params=LINEAR_ACTOR_LR),
+    ],
     "ablation-probes": [
         Spec(PENDULUM, "cmp_ss_pcac", 1_000_000, seeds=3),
         *(Spec(PENDULUM, "cmp_ss_pcac", 1_000_000, label=f"cmp_ss_pcac-{name}", params=params, seeds=3) for name, params in PROBE_CHANGES.items()),
     ],
 }
-ABLATIONS = ("ablation-nstep", "ablation-actors", "ablation-pcac", "ablation-comparing", "ablation-probes")
+ABLATIONS = ("ablation-nstep", "ablation-actors", "ablation-pcac", "ablation-comparing", "ablation-comparing-2M", "ablation-probes")
 
 
 def find_spec(env: str, label: str) -> Optional[Spec]:

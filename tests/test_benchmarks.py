@@ -105,6 +105,9 @@ def test_every_ablation_change_reaches_the_model(tmp_path, monkeypatch, spec):
     for name, value in params.items():
         if name == "embedding_kwargs":
             assert all(model.embedding_kwargs[key] == option for key, option in value.items())
+        elif isinstance(value, str) and value.startswith("lin_"):
+            initial = float(value.removeprefix("lin_"))
+            assert getattr(model, name)(1.0) == initial and getattr(model, name)(0.5) == initial / 2, name
         elif name in ("normalize", "env_wrapper"):
             assert manager.normalize if name == "normalize" else manager.env_wrapper is not None
         else:
