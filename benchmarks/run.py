@@ -254,7 +254,11 @@ def plan(args: argparse.Namespace, summary_rows: list[dict[str, str]]) -> list[R
     :param summary_rows: Rows of ``summary.csv``
     :return: The runs the command line asks for
     """
-    specs = [spec for spec in SUITES[args.suite] if not args.algos or spec.name in args.algos or spec.key in args.algos]
+    specs = SUITES[args.suite]
+    if args.algos:
+        # A label names one entry; a key that is no entry's label names every entry of that key
+        labels = {spec.name for spec in specs}
+        specs = [spec for spec in specs if spec.name in args.algos or (spec.key in args.algos and spec.key not in labels)]
     runs = []
     for spec in specs:
         budget = args.timesteps or spec.budget
@@ -271,7 +275,7 @@ def plan(args: argparse.Namespace, summary_rows: list[dict[str, str]]) -> list[R
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--suite", required=True, choices=sorted(SUITES), help="named run set")
-    parser.add_argument("--algos", nargs="+", default=None, help="only these keys or labels of the suite")
+    parser.add_argument("--algos", nargs="+", default=None, help="only these labels of the suite (a key that is no label: all its entries)")
     parser.add_argument("--seeds", type=int, nargs="+", default=None, help="default: 0 .. the issue's seed count - 1")
     parser.add_argument("--timesteps", type=int, default=None, help="budget in env steps (default: the issue's)")
     parser.add_argument("--eval-episodes", type=int, default=10, help="deterministic episodes per evaluation")

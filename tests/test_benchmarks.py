@@ -19,7 +19,7 @@ from rl_zoo3.utils import StoreDict  # noqa: E402
 
 from benchmarks import report  # noqa: E402
 from benchmarks.evaluation import CURVE_COLUMNS, TimedEvalCallback  # noqa: E402
-from benchmarks.run import SUMMARY_COLUMNS, Run, append_summary, matched_wall, read_csv  # noqa: E402
+from benchmarks.run import SUMMARY_COLUMNS, Run, append_summary, matched_wall, plan, read_csv  # noqa: E402
 from benchmarks.suites import SUITES, Spec  # noqa: E402
 from sb3_pcvf.exp_manager import PCVFExperimentManager  # noqa: E402
 from sb3_pcvf.zoo import register  # noqa: E402
@@ -112,6 +112,20 @@ def test_every_ablation_change_reaches_the_model(tmp_path, monkeypatch, spec):
             assert manager.normalize if name == "normalize" else manager.env_wrapper is not None
         else:
             assert getattr(model, name) == value, name
+
+
+@pytest.mark.parametrize(
+    "suite, algos, expected",
+    [
+        ("ablation-probes", ["cmp_ss_pcac"], ["cmp_ss_pcac"]),
+        ("ablation-probes", ["cmp_ss_pcac-probes10", "cmp_ss_pcac"], ["cmp_ss_pcac", "cmp_ss_pcac-probes10"]),
+        ("ablation-nstep", ["nstep_pcac"], ["nstep_pcac-n25", "nstep_pcac-n50", "nstep_pcac-n100", "nstep_pcac-n200"]),
+        ("ablation-comparing-2M", ["cmp_ss_pcac-lin_lr-2M"], ["cmp_ss_pcac-lin_lr-2M"]),
+    ],
+)
+def test_algos_select_labels_and_keys_without_a_label(suite, algos, expected):
+    args = argparse.Namespace(suite=suite, algos=algos, seeds=[0], timesteps=None, eval_freq=None, n_evals=20, max_wall=None, eval_episodes=10, params=[])
+    assert [run.spec.name for run in plan(args, [])] == expected
 
 
 def test_summary_append_keeps_whole_rows(tmp_path):
