@@ -112,6 +112,16 @@ def load_curves(results: Path, env: str, algo: str, seeds: list[int]) -> list[pd
     return [pd.read_csv(path) for path in paths if path.exists()]
 
 
+def last_quarter_mean(curve: pd.DataFrame) -> float:
+    """
+    :param curve: Learning curve of one seed
+    :return: Mean evaluation return over the last quarter of its env steps (end included), steadier than the
+        last evaluation alone where returns swing between evaluations
+    """
+    late = curve[curve.env_steps >= 0.75 * curve.env_steps.iloc[-1]]
+    return float(late.eval_mean.mean())
+
+
 def iqm_interval(scores: np.ndarray) -> tuple[float, float, float]:
     """
     The IQM of ``rliable`` and its 95% percentile-bootstrap interval over seeds, which is what
@@ -154,6 +164,7 @@ def table(results: Path, summary: pd.DataFrame, env: str, algos: list[str], acto
     :return: A markdown table, one line per run label
     """
     header = ["algo", "seeds", "env steps", "issue budget", "evaluations", "final eval, mean +/- std over seeds", "IQM [95% CI]"]
+    header += ["last quarter, mean +/- std over seeds"]
     header += ["mean over actors"] if actors else []
     header += ["train wall s", "train CPU s", "dates", "published"]
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
@@ -175,6 +186,8 @@ def table(results: Path, summary: pd.DataFrame, env: str, algos: list[str], acto
         spread, iqm_text = (f" +/- {scores.std():.1f}", f"{iqm:.1f} [{low:.1f}, {high:.1f}]") if len(scores) > 1 else (" (1 seed)", f"{iqm:.1f}")
         evaluations = f"{min(len(curve) for curve in curves)} x {int(rows.eval_episodes.min())} ep" if curves else "-"
         cells = [f"`{algo}`", seed_list(seeds), steps_text(steps), budget_text, evaluations, f"{scores.mean():.1f}{spread}", iqm_text]
+        late = np.array([last_quarter_mean(curve) for curve in curves])
+        cells.append(f"{late.mean():.1f} +/- {late.std():.1f}" if len(late) > 1 else (f"{late.mean():.1f}" if len(late) else "-"))
         if actors:
             over_actors = np.array([curve.actors_mean.iloc[-1] for curve in curves])
             cells.append(f"{over_actors.mean():.1f} +/- {over_actors.std():.1f}")
@@ -375,7 +388,8 @@ def report(results: Path, output: Path, embeddings: Path, readme: Optional[Path]
         "the zoo's files for the zoo's keys on Pendulum) and one torch thread, and is evaluated deterministically "
         "at step 0, at evenly spaced env steps and at the end (*evaluations*: how many, times the episodes of "
         "each), on full-length episodes (HalfCheetah trains on 300-step rollouts and is evaluated on 1000). *final eval*: the last "
-        "evaluation of each seed; *train wall s* / *train CPU s*: the training process's own time with the "
+        "evaluation of each seed; *last quarter*: each seed's mean over its evaluations in the last quarter of "
+        "its env steps (end included: 6 of the 21 evaluations of a default run), steadier where returns swing between evaluations; *train wall s* / *train CPU s*: the training process's own time with the "
         "evaluations left out, on 2 CPU cores shared with other jobs (CPU below wall means the process waited "
         "for a core). A run whose env steps fall short of the issue's budget is marked **shorter run**. "
         "Published figures are quoted from `/work/shared/ANCHORS.md` with their sources; the thesis used "

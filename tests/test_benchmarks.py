@@ -230,6 +230,9 @@ def test_report_from_fake_csvs(tmp_path):
     assert "rl-zoo3 benchmark.md" in text and "thesis" in text
     assert "**0.50**" in text  # 3000 / 6000 at equal wall-clock
     assert "-220.0 +/- 0.0" in text  # mean over actors of pcac-actors2
+    # Last quarter of td3 seed 0: the evaluations at 15k..20k steps
+    td3_curve = report.load_curves(results, "Pendulum-v1", "td3", [0])[0]
+    assert report.last_quarter_mean(td3_curve) == pytest.approx(td3_curve.eval_mean.iloc[-6:].mean())
     assert text.rstrip().endswith("verbatim | text")
     iqm_line = next(line for line in text.splitlines() if line.startswith("| `td3`") and "20k" in line)
     assert "IQM" not in iqm_line and "[" in iqm_line
