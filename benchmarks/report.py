@@ -82,6 +82,11 @@ ABLATION_PUBLISHED = {
     "against the same with the actor's learning rate decayed linearly from 1e-4 to 0 over the budget (`lin_lr`, "
     "the zoo's `lin_1e-4` schedule; the critic's stays constant), to settle the late swings of the returns. "
     "A variant without a row below was not run.",
+    "ablation-embeddings": "Thesis 4.3, Figure 8 (Pendulum-v0, 10 runs of 10M steps each): State PCAC with the flat "
+    "parameter vector (`flat`), the neuron embedding (`neuron`, 512 dimensions) and fingerprinting (`fingerprint`, 512 "
+    "learned probes), each at the hyperparameters the thesis optimised for it (Table 5; fingerprint: Table 1 with a 2M "
+    "buffer). The thesis: flat and neuron learn consistently (about -250 at 10M), fingerprinting is volatile (about "
+    "-550). Here at 2M steps, the budget of the issue's State PCAC target. A variant without a row below was not run.",
     "ablation-probes": "The probe questions of the embedding study (issue 6; thesis 4.5 and 6): Comparing Start State "
     "PCAC with 256 learned probe states (`cmp_ss_pcac`, Table 6) against 10 learned probes (`probes10`; thesis 4.5 "
     "reports that 10 probes suffice to solve Pendulum with State PCAC) and 256 probes drawn once from a standard "

@@ -78,6 +78,22 @@ PROBE_CHANGES = {
 # of Comparing Start State PCAC's returns (several hundred between evaluations, thesis Fig. 14) settle by the end
 LINEAR_ACTOR_LR = {"learning_rate": "'lin_1e-4'"}
 
+# State PCAC with each policy embedding at the settings the thesis optimised for it (Table 5, Pendulum: thesis 4.3,
+# Figure 8, there 10 runs of 10M steps); here at the 2M steps of the State PCAC target
+TABLE5_EMBEDDINGS = {
+    "flat": {"embedding": "'flat'", "embedding_kwargs": "dict()", "noise_std": "0.4", "random_policy_prob": "0.1", "critic_learning_rate": "1e-4", "buffer_size": "2000000"},
+    "neuron": {
+        "embedding": "'neuron'",
+        "embedding_kwargs": "dict(embedding_dim=512)",
+        "noise_std": "0.2",
+        "epsilon": "0.1",
+        "random_policy_prob": "0.1",
+        "critic_learning_rate": "1e-4",
+        "buffer_size": "2000000",
+    },
+    "fingerprint": {"buffer_size": "2000000"},
+}
+
 ZOO_PENDULUM_BUDGETS = {"td3": 20_000, "ddpg": 20_000, "sac": 20_000, "ppo": 100_000, "ars": 2_000_000}
 
 SUITES: dict[str, list[Spec]] = {
@@ -107,12 +123,15 @@ SUITES: dict[str, list[Spec]] = {
         Spec(PENDULUM, "cmp_ss_pcac", 2_000_000, label="cmp_ss_pcac-2M"),
         Spec(PENDULUM, "cmp_ss_pcac", 2_000_000, label="cmp_ss_pcac-lin_lr-2M", params=LINEAR_ACTOR_LR),
     ],
+    "ablation-embeddings": [
+        Spec(PENDULUM, "pcac", 2_000_000, label=f"pcac-{name}-2M", params=params, seeds=3) for name, params in TABLE5_EMBEDDINGS.items()
+    ],
     "ablation-probes": [
         Spec(PENDULUM, "cmp_ss_pcac", 1_000_000, seeds=3),
         *(Spec(PENDULUM, "cmp_ss_pcac", 1_000_000, label=f"cmp_ss_pcac-{name}", params=params, seeds=3) for name, params in PROBE_CHANGES.items()),
     ],
 }
-ABLATIONS = ("ablation-nstep", "ablation-actors", "ablation-pcac", "ablation-comparing", "ablation-comparing-2M", "ablation-probes")
+ABLATIONS = ("ablation-nstep", "ablation-actors", "ablation-pcac", "ablation-comparing", "ablation-comparing-2M", "ablation-probes", "ablation-embeddings")
 
 
 def find_spec(env: str, label: str) -> Optional[Spec]:

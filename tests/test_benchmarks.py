@@ -104,7 +104,7 @@ def test_every_ablation_change_reaches_the_model(tmp_path, monkeypatch, spec):
     model, _ = manager.setup_experiment()
     for name, value in params.items():
         if name == "embedding_kwargs":
-            assert all(model.embedding_kwargs[key] == option for key, option in value.items())
+            assert model.embedding_kwargs == value
         elif isinstance(value, str) and value.startswith("lin_"):
             initial = float(value.removeprefix("lin_"))
             assert getattr(model, name)(1.0) == initial and getattr(model, name)(0.5) == initial / 2, name
