@@ -51,12 +51,16 @@ RECENCY = {"replay_sampling": "'recency'"}
 NOISE_RANGE = {"noise_std": "(0.01, 0.3)"}
 # What the thesis's code does (replay buffer and environment handler): observations and targets standardised
 NORMALIZED = {"normalize": "dict(norm_obs=True, norm_reward=False)", "normalize_targets": "True"}
+# The exploration of the Comparing variants that learn Pendulum here (thesis Table 6): more parameter noise, the
+# unperturbed actor (thesis 3.3: against the critic's overestimation of the actor) and fresh networks, 10 % each
+COMPARING_EXPLORATION = {"noise_std": "0.2", "epsilon": "0.1", "random_policy_prob": "0.1"}
 PCAC_CHANGES = {
     "normalized": NORMALIZED,
     "time_feature": TIME_FEATURE,
     "recency": RECENCY,
     "noise_range": NOISE_RANGE,
     "combined": {**TIME_FEATURE, **RECENCY, **NOISE_RANGE},
+    "exploration": COMPARING_EXPLORATION,
 }
 
 # Comparing Start State PCAC (key "cmp_ss_pcac", thesis Table 6) against the improvements thesis 5.2 proposes and one
