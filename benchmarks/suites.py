@@ -85,7 +85,14 @@ LINEAR_ACTOR_LR = {"learning_rate": "'lin_1e-4'"}
 # State PCAC with each policy embedding at the settings the thesis optimised for it (Table 5, Pendulum: thesis 4.3,
 # Figure 8, there 10 runs of 10M steps); here at the 2M steps of the State PCAC target
 TABLE5_EMBEDDINGS = {
-    "flat": {"embedding": "'flat'", "embedding_kwargs": "dict()", "noise_std": "0.4", "random_policy_prob": "0.1", "critic_learning_rate": "1e-4", "buffer_size": "2000000"},
+    "flat": {
+        "embedding": "'flat'",
+        "embedding_kwargs": "dict()",
+        "noise_std": "0.4",
+        "random_policy_prob": "0.1",
+        "critic_learning_rate": "1e-4",
+        "buffer_size": "2000000",
+    },
     "neuron": {
         "embedding": "'neuron'",
         "embedding_kwargs": "dict(embedding_dim=512)",
