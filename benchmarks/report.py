@@ -72,7 +72,8 @@ ABLATION_PUBLISHED = {
     "log-uniformly from [0.01, 0.3] per exploration policy instead of 0.1, so the critic also sees the actor's own "
     "neighbourhood), `combined` (time_feature, recency and noise_range together), and `exploration` (the exploration "
     "of the Comparing variants, Table 6: noise 0.2, the unperturbed actor with probability 0.1 (epsilon, thesis 3.3: "
-    "against the critic's overestimation of the actor) and a fresh network with probability 0.1). A variant without a row "
+    "against the critic's overestimation of the actor) and a fresh network with probability 0.1); `normalized-2M` is "
+    "`normalized` at 2M steps, the budget of the State PCAC target. A variant without a row "
     "below was not run.",
     "ablation-comparing": "Proposed in thesis 5.2, not run there: Comparing Start State PCAC at the thesis's settings "
     "(`cmp_ss_pcac`, Table 6) against one change each (`benchmarks/suites.py`, `COMPARING_CHANGES`): `symmetric` "

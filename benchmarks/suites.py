@@ -125,6 +125,8 @@ SUITES: dict[str, list[Spec]] = {
     "ablation-pcac": [
         Spec(PENDULUM, "pcac", 1_000_000, seeds=3),
         *(Spec(PENDULUM, "pcac", 1_000_000, label=f"pcac-{name}", params=params, seeds=3) for name, params in PCAC_CHANGES.items()),
+        # The one change that moved State PCAC off its untrained level at 1M, at the 2M steps of the State PCAC target
+        Spec(PENDULUM, "pcac", 2_000_000, label="pcac-normalized-2M", params=NORMALIZED),
     ],
     "ablation-comparing": [
         Spec(PENDULUM, "cmp_ss_pcac", 1_000_000, seeds=3),
