@@ -130,6 +130,28 @@ def test_probes_of_a_saved_model_and_its_initial_probes(tmp_path):
     assert (tmp_path / "probes_cmp-run.png").exists()
 
 
+def test_probes_of_a_saved_model_trained_under_vecnormalize_are_denormalised(tmp_path):
+    from stable_baselines3.common.env_util import make_vec_env
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    from sb3_pcvf.zoo import PCVF_ALGOS
+
+    env = VecNormalize(make_vec_env("Pendulum-v1", seed=3), norm_reward=False)
+    model = PCVF_ALGOS["pcac"]("MlpPolicy", env, seed=3, embedding_kwargs=dict(n_probes=6),
+                               policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16])))  # fmt: skip
+    model.learn(1000)
+    # the zoo's layout: <folder>/Pendulum-v1.zip and <folder>/Pendulum-v1/vecnormalize.pkl
+    model.save(tmp_path / "Pendulum-v1.zip")
+    (tmp_path / "Pendulum-v1").mkdir()
+    env.save(str(tmp_path / "Pendulum-v1" / "vecnormalize.pkl"))
+    learned = probes.probe_states(model.critic.embedding)
+    probes.run_saved("normalised-run", "pcac", tmp_path / "Pendulum-v1.zip", 1, tmp_path)
+    with np.load(tmp_path / "probes" / "normalised-run_seed3_1000.npz") as data:
+        after = data["after"]
+    np.testing.assert_allclose(after, learned * np.sqrt(env.obs_rms.var + env.epsilon) + env.obs_rms.mean, rtol=1e-6)
+    assert not np.allclose(after, learned)
+
+
 def test_zero_shot(tmp_path, monkeypatch):
     monkeypatch.setattr(zero_shot, "CHECKPOINTS", (0, 3))
     rows = zero_shot.study(0, 600, n_inits=2, top_k=2, eval_episodes=1, learning_rate=1e-3, cache_dir=tmp_path)

@@ -20,7 +20,10 @@ distance a probe moved. Finished runs are skipped, so the script resumes::
     python -m benchmarks.embeddings.probes --plot --timesteps 100000
 
 A model trained elsewhere (a run of :mod:`benchmarks.run` that learned the task) is read instead of
-trained with ``--saved-model`` (its initial probes are rebuilt from its saved seed, see :func:`run_saved`)::
+trained with ``--saved-model`` (its initial probes are rebuilt from its saved seed, see :func:`run_saved`).
+If the zoo trained it under ``VecNormalize`` (``<model folder>/Pendulum-v1/vecnormalize.pkl`` exists), its probes
+live in normalised observation space: they are de-normalised with the saved statistics (the initial ones with
+the statistics at the start, mean 0 and variance 1) and the model is evaluated under them::
 
     python -m benchmarks.embeddings.probes --saved-model logs/benchmarks/Pendulum-v1/cmp_ss_pcac/seed1/cmp_ss_pcac/Pendulum-v1_1/Pendulum-v1.zip \\
         --algo cmp_ss_pcac --label cmp_ss_pcac-run
@@ -120,7 +123,27 @@ def run_saved(label: str, algo: str, model_path: Path, eval_episodes: int, outpu
     initial = PCVF_ALGOS[algo].load(model_path, env=gym.make(ENV_ID))
     initial._setup_model()
     before = probe_states(initial.critic.embedding)
-    return probe_row(label, model.embedding, model, before, None, eval_episodes, output_dir)
+    normalization = saved_normalization(model_path, model.seed + 10_000)
+    return probe_row(label, model.embedding, model, before, None, eval_episodes, output_dir, normalization)
+
+
+def saved_normalization(model_path: Path, seed: int) -> Optional[Any]:
+    """
+    :param model_path: A model saved by the zoo (``<folder>/Pendulum-v1.zip``)
+    :param seed: Seed of the evaluation env
+    :return: The evaluation env under the ``VecNormalize`` statistics the zoo saved with the model (not
+        updated, rewards not normalised), or None if it saved none
+    """
+    from stable_baselines3.common.env_util import make_vec_env
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    stats = model_path.parent / ENV_ID / "vecnormalize.pkl"
+    if not stats.exists():
+        return None
+    normalization = VecNormalize.load(str(stats), make_vec_env(ENV_ID, seed=seed))
+    normalization.training = False
+    normalization.norm_reward = False
+    return normalization
 
 
 def probe_row(
@@ -131,6 +154,7 @@ def probe_row(
     wall: Optional[float],
     eval_episodes: int,
     output_dir: Path,
+    normalization: Optional[Any] = None,
 ) -> dict[str, Any]:
     """
     Evaluate ``model``, save its probe states before and after training, and make the CSV row.
@@ -142,13 +166,20 @@ def probe_row(
     :param wall: Training time in seconds (None: unknown)
     :param eval_episodes: Deterministic evaluation episodes
     :param output_dir: Folder of ``probes/``
+    :param normalization: The evaluation env under the ``VecNormalize`` statistics the model was trained
+        with (None: none); ``after`` is de-normalised with them
     :return: The CSV row
     """
     from stable_baselines3.common.env_util import make_vec_env
     from stable_baselines3.common.evaluation import evaluate_policy
 
     after = probe_states(model.critic.embedding)
-    mean, std = evaluate_policy(model, make_vec_env(ENV_ID, seed=model.seed + 10_000), n_eval_episodes=eval_episodes)
+    if normalization is None:
+        eval_env = make_vec_env(ENV_ID, seed=model.seed + 10_000)
+    else:
+        eval_env = normalization
+        after = normalization.unnormalize_obs(after)
+    mean, std = evaluate_policy(model, eval_env, n_eval_episodes=eval_episodes)
     (output_dir / "probes").mkdir(parents=True, exist_ok=True)
     np.savez(output_dir / "probes" / f"{config}_seed{model.seed}_{model.num_timesteps}.npz", before=before, after=after)
     reachable = near_circle(after) & (np.abs(after[:, 2]) <= MAX_SPEED)
