@@ -93,7 +93,10 @@ ABLATION_PUBLISHED = {
     "ablation-probes": "The probe questions of the embedding study (issue 6; thesis 4.5 and 6): Comparing Start State "
     "PCAC with 256 learned probe states (`cmp_ss_pcac`, Table 6) against 10 learned probes (`probes10`; thesis 4.5 "
     "reports that 10 probes suffice to solve Pendulum with State PCAC) and 256 probes drawn once from a standard "
-    "normal and frozen (`random_probes`, the thesis's closing suggestion). A variant without a row below was not run.",
+    "normal and frozen (`random_probes`, the thesis's closing suggestion); and State PCAC, with observations and targets "
+    "standardised (`NORMALIZED`, as in `pcac-normalized-2M`), at 2M steps with 128 and with 10 learned probes "
+    "(`pcac-normalized-probes128-2M`, `pcac-normalized-probes10-2M`), the probe counts of thesis 4.5. A variant without a "
+    "row below was not run.",
 }
 
 

@@ -77,6 +77,8 @@ PROBE_CHANGES = {
     "probes10": {"embedding_kwargs": "dict(n_probes=10)"},
     "random_probes": {"embedding": "'random_probes'"},
 }
+# The probe counts of thesis 4.5 (128 and 10 learned probes) on State PCAC, with the standardisation it learns with here
+NORMALIZED_PROBES = {n: {**NORMALIZED, "embedding_kwargs": f"dict(n_probes={n})"} for n in (128, 10)}
 
 # The actor's learning rate decayed linearly to 0 over the budget (the zoo's "lin_" schedule), so that the late swings
 # of Comparing Start State PCAC's returns (several hundred between evaluations, thesis Fig. 14) settle by the end
@@ -142,6 +144,7 @@ SUITES: dict[str, list[Spec]] = {
     "ablation-probes": [
         Spec(PENDULUM, "cmp_ss_pcac", 1_000_000, seeds=3),
         *(Spec(PENDULUM, "cmp_ss_pcac", 1_000_000, label=f"cmp_ss_pcac-{name}", params=params, seeds=3) for name, params in PROBE_CHANGES.items()),
+        *(Spec(PENDULUM, "pcac", 2_000_000, label=f"pcac-normalized-probes{n}-2M", params=params, seeds=3) for n, params in NORMALIZED_PROBES.items()),
     ],
 }
 ABLATIONS = ("ablation-nstep", "ablation-actors", "ablation-pcac", "ablation-comparing", "ablation-comparing-2M", "ablation-probes", "ablation-embeddings")
