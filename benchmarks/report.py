@@ -83,7 +83,8 @@ ABLATION_PUBLISHED = {
     "log-uniformly from [0.01, 0.3] per exploration policy instead of 0.2). A variant without a row below was not run.",
     "ablation-comparing-2M": "Not in the thesis: Comparing Start State PCAC at 2M steps (`cmp_ss_pcac-2M`, Table 6) "
     "against the same with the actor's learning rate decayed linearly from 1e-4 to 0 over the budget (`lin_lr`, "
-    "the zoo's `lin_1e-4` schedule; the critic's stays constant), to settle the late swings of the returns. "
+    "the zoo's `lin_1e-4` schedule; the critic's stays constant), to settle the late swings of the returns, and "
+    "with that decay and the margin of 10 (`margin-lin_lr`, the best single change of `ablation-comparing`). "
     "A variant without a row below was not run.",
     "ablation-embeddings": "Thesis 4.3, Figure 8 (Pendulum-v0, 10 runs of 10M steps each): State PCAC with the flat "
     "parameter vector (`flat`), the neuron embedding (`neuron`, 512 dimensions) and fingerprinting (`fingerprint`, 512 "

@@ -83,6 +83,8 @@ NORMALIZED_PROBES = {n: {**NORMALIZED, "embedding_kwargs": f"dict(n_probes={n})"
 # The actor's learning rate decayed linearly to 0 over the budget (the zoo's "lin_" schedule), so that the late swings
 # of Comparing Start State PCAC's returns (several hundred between evaluations, thesis Fig. 14) settle by the end
 LINEAR_ACTOR_LR = {"learning_rate": "'lin_1e-4'"}
+# The best single change of the 1M comparing ablation (margin) with that decay, toward the best-variant target at 2M
+MARGIN_LINEAR_ACTOR_LR = {**COMPARING_CHANGES["margin"], **LINEAR_ACTOR_LR}
 
 # State PCAC with each policy embedding at the settings the thesis optimised for it (Table 5, Pendulum: thesis 4.3,
 # Figure 8, there 10 runs of 10M steps); here at the 2M steps of the State PCAC target
@@ -137,6 +139,7 @@ SUITES: dict[str, list[Spec]] = {
     "ablation-comparing-2M": [
         Spec(PENDULUM, "cmp_ss_pcac", 2_000_000, label="cmp_ss_pcac-2M"),
         Spec(PENDULUM, "cmp_ss_pcac", 2_000_000, label="cmp_ss_pcac-lin_lr-2M", params=LINEAR_ACTOR_LR),
+        Spec(PENDULUM, "cmp_ss_pcac", 2_000_000, label="cmp_ss_pcac-margin-lin_lr-2M", params=MARGIN_LINEAR_ACTOR_LR),
     ],
     "ablation-embeddings": [
         Spec(PENDULUM, "pcac", 2_000_000, label=f"pcac-{name}-2M", params=params, seeds=3) for name, params in TABLE5_EMBEDDINGS.items()
