@@ -73,7 +73,8 @@ ABLATION_PUBLISHED = {
     "neighbourhood), `combined` (time_feature, recency and noise_range together), and `exploration` (the exploration "
     "of the Comparing variants, Table 6: noise 0.2, the unperturbed actor with probability 0.1 (epsilon, thesis 3.3: "
     "against the critic's overestimation of the actor) and a fresh network with probability 0.1); `normalized-2M` is "
-    "`normalized` at 2M steps, the budget of the State PCAC target. A variant without a row "
+    "`normalized` at 2M steps, the budget of the State PCAC target, and `normalized-lin_lr-2M` the same with the "
+    "actor's learning rate decayed linearly from 1e-4 to 0 (as `cmp_ss_pcac-lin_lr-2M`). A variant without a row "
     "below was not run.",
     "ablation-comparing": "Proposed in thesis 5.2, not run there: Comparing Start State PCAC at the thesis's settings "
     "(`cmp_ss_pcac`, Table 6) against one change each (`benchmarks/suites.py`, `COMPARING_CHANGES`): `symmetric` "
@@ -96,8 +97,10 @@ ABLATION_PUBLISHED = {
     "reports that 10 probes suffice to solve Pendulum with State PCAC) and 256 probes drawn once from a standard "
     "normal and frozen (`random_probes`, the thesis's closing suggestion); and State PCAC, with observations and targets "
     "standardised (`NORMALIZED`, as in `pcac-normalized-2M`), at 2M steps with 128 and with 10 learned probes "
-    "(`pcac-normalized-probes128-2M`, `pcac-normalized-probes10-2M`), the probe counts of thesis 4.5. A variant without a "
-    "row below was not run.",
+    "(`pcac-normalized-probes128-2M`, `pcac-normalized-probes10-2M`), the probe counts of thesis 4.5, and with the "
+    "neuron embedding (512 neuron vectors, Table 5) instead, its input neuron vectors initialised Xavier-uniform or "
+    "standard normal (`pcac-normalized-neuron-xavier-2M`, `pcac-normalized-neuron-normal-2M`, thesis 4.5's two "
+    "initialisations). A variant without a row below was not run.",
 }
 
 

@@ -85,6 +85,14 @@ NORMALIZED_PROBES = {n: {**NORMALIZED, "embedding_kwargs": f"dict(n_probes={n})"
 LINEAR_ACTOR_LR = {"learning_rate": "'lin_1e-4'"}
 # The best single change of the 1M comparing ablation (margin) with that decay, toward the best-variant target at 2M
 MARGIN_LINEAR_ACTOR_LR = {**COMPARING_CHANGES["margin"], **LINEAR_ACTOR_LR}
+# The standardised State PCAC with that decay, against its late swings (2 of 5 seeds of `pcac-normalized-2M`)
+NORMALIZED_LINEAR_ACTOR_LR = {**NORMALIZED, **LINEAR_ACTOR_LR}
+# The neuron embedding (Table 5's 512 neuron vectors) on the standardised State PCAC, with both initialisations of
+# the input neuron vectors whose probe states thesis 4.5 plots (issue 6, item 5)
+NORMALIZED_NEURON = {
+    init: {**NORMALIZED, "embedding": "'neuron'", "embedding_kwargs": f"dict(embedding_dim=512, input_init='{init}')"}
+    for init in ("xavier", "normal")
+}
 
 # State PCAC with each policy embedding at the settings the thesis optimised for it (Table 5, Pendulum: thesis 4.3,
 # Figure 8, there 10 runs of 10M steps); here at the 2M steps of the issue's State PCAC target
@@ -131,6 +139,7 @@ SUITES: dict[str, list[Spec]] = {
         *(Spec(PENDULUM, "pcac", 1_000_000, label=f"pcac-{name}", params=params, seeds=3) for name, params in PCAC_CHANGES.items()),
         # The one change that moved State PCAC off its untrained level at 1M, at the 2M steps of the State PCAC target
         Spec(PENDULUM, "pcac", 2_000_000, label="pcac-normalized-2M", params=NORMALIZED),
+        Spec(PENDULUM, "pcac", 2_000_000, label="pcac-normalized-lin_lr-2M", params=NORMALIZED_LINEAR_ACTOR_LR),
     ],
     "ablation-comparing": [
         Spec(PENDULUM, "cmp_ss_pcac", 1_000_000, seeds=3),
@@ -148,6 +157,7 @@ SUITES: dict[str, list[Spec]] = {
         Spec(PENDULUM, "cmp_ss_pcac", 1_000_000, seeds=3),
         *(Spec(PENDULUM, "cmp_ss_pcac", 1_000_000, label=f"cmp_ss_pcac-{name}", params=params, seeds=3) for name, params in PROBE_CHANGES.items()),
         *(Spec(PENDULUM, "pcac", 2_000_000, label=f"pcac-normalized-probes{n}-2M", params=params, seeds=3) for n, params in NORMALIZED_PROBES.items()),
+        *(Spec(PENDULUM, "pcac", 2_000_000, label=f"pcac-normalized-neuron-{init}-2M", params=params, seeds=3) for init, params in NORMALIZED_NEURON.items()),
     ],
 }
 ABLATIONS = ("ablation-nstep", "ablation-actors", "ablation-pcac", "ablation-comparing", "ablation-comparing-2M", "ablation-probes", "ablation-embeddings")
