@@ -8,6 +8,8 @@ folder ``benchmarks/results/<env>/<label>/`` and the row's ``algo`` column in ``
 from dataclasses import dataclass, field
 from typing import Optional
 
+from sb3_pcvf.embeddings.neuron import INPUT_INITS
+
 PENDULUM = "Pendulum-v1"
 HALFCHEETAH = "HalfCheetah-v5"
 PCVF_KEYS = ("pcac", "ss_pcac", "sa_pcac", "nstep_pcac", "cmp_pcac", "cmp_ss_pcac", "pssvf", "psvf", "pavf")
@@ -91,7 +93,7 @@ NORMALIZED_LINEAR_ACTOR_LR = {**NORMALIZED, **LINEAR_ACTOR_LR}
 # the input neuron vectors whose probe states thesis 4.5 plots (issue 6, item 5)
 NORMALIZED_NEURON = {
     init: {**NORMALIZED, "embedding": "'neuron'", "embedding_kwargs": f"dict(embedding_dim=512, input_init='{init}')"}
-    for init in ("xavier", "normal")
+    for init in INPUT_INITS
 }
 
 # State PCAC with each policy embedding at the settings the thesis optimised for it (Table 5, Pendulum: thesis 4.3,
