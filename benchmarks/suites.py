@@ -90,6 +90,9 @@ MARGIN_LINEAR_ACTOR_LR = {**COMPARING_CHANGES["margin"], **LINEAR_ACTOR_LR}
 # The observation standardisation that State PCAC learns with here (without the target one: the comparison labels
 # do not change with the targets' scale) on the best 2M variant, toward the best-variant target
 NORM_OBS_LINEAR_ACTOR_LR = {"normalize": NORMALIZED["normalize"], **LINEAR_ACTOR_LR}
+# The critic's learning rate (embedding included) decayed linearly to 0 as well, so that the fingerprints and the
+# comparisons the actor climbs stop moving by the end too
+LINEAR_ACTOR_AND_CRITIC_LR = {**LINEAR_ACTOR_LR, "critic_learning_rate": "'lin_1e-3'"}
 # The standardised State PCAC with that decay, against its late swings (2 of 5 seeds of `pcac-normalized-2M`)
 NORMALIZED_LINEAR_ACTOR_LR = {**NORMALIZED, **LINEAR_ACTOR_LR}
 # The neuron embedding (Table 5's 512 neuron vectors) on the standardised State PCAC, with both initialisations of
@@ -155,6 +158,7 @@ SUITES: dict[str, list[Spec]] = {
         Spec(PENDULUM, "cmp_ss_pcac", 2_000_000, label="cmp_ss_pcac-lin_lr-2M", params=LINEAR_ACTOR_LR),
         Spec(PENDULUM, "cmp_ss_pcac", 2_000_000, label="cmp_ss_pcac-margin-lin_lr-2M", params=MARGIN_LINEAR_ACTOR_LR),
         Spec(PENDULUM, "cmp_ss_pcac", 2_000_000, label="cmp_ss_pcac-norm_obs-lin_lr-2M", params=NORM_OBS_LINEAR_ACTOR_LR),
+        Spec(PENDULUM, "cmp_ss_pcac", 2_000_000, label="cmp_ss_pcac-lin_lr_both-2M", params=LINEAR_ACTOR_AND_CRITIC_LR),
     ],
     "ablation-embeddings": [
         Spec(PENDULUM, "pcac", 2_000_000, label=f"pcac-{name}-2M", params=params, seeds=3) for name, params in TABLE5_EMBEDDINGS.items()
