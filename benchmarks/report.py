@@ -102,7 +102,10 @@ ABLATION_PUBLISHED = {
     "(`pcac-normalized-probes128-2M`, `pcac-normalized-probes10-2M`), the probe counts of thesis 4.5, and with the "
     "neuron embedding (512 neuron vectors, Table 5) instead, its input neuron vectors initialised Xavier-uniform or "
     "standard normal (`pcac-normalized-neuron-xavier-2M`, `pcac-normalized-neuron-normal-2M`, thesis 4.5's two "
-    "initialisations). A variant without a row below was not run.",
+    "initialisations); and the best Comparing variant (`cmp_ss_pcac-lin_lr_both-2M`, see `ablation-comparing-2M`) "
+    "with the neuron embedding of thesis 4.5 (124-d neuron vectors), both initialisations "
+    "(`cmp_ss_pcac-lin_lr_both-neuron-xavier-2M`, `cmp_ss_pcac-lin_lr_both-neuron-normal-2M`). A variant without a "
+    "row below was not run.",
 }
 
 

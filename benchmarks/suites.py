@@ -101,6 +101,16 @@ NORMALIZED_NEURON = {
     init: {**NORMALIZED, "embedding": "'neuron'", "embedding_kwargs": f"dict(embedding_dim=512, input_init='{init}')"}
     for init in INPUT_INITS
 }
+# The neuron embedding with thesis 4.5's 124-d neuron vectors on the best Comparing variant, which learns Pendulum
+# here within 2M steps (the 512-d State PCAC runs above had not by then, at four times the cost per step)
+COMPARING_NEURON = {
+    init: {
+        **LINEAR_ACTOR_AND_CRITIC_LR,
+        "embedding": "'neuron'",
+        "embedding_kwargs": f"dict(embedding_dim=124, input_init='{init}')",
+    }
+    for init in INPUT_INITS
+}
 
 # State PCAC with each policy embedding at the settings the thesis optimised for it (Table 5, Pendulum: thesis 4.3,
 # Figure 8, there 10 runs of 10M steps); here at the 2M steps of the issue's State PCAC target
@@ -168,6 +178,7 @@ SUITES: dict[str, list[Spec]] = {
         *(Spec(PENDULUM, "cmp_ss_pcac", 1_000_000, label=f"cmp_ss_pcac-{name}", params=params, seeds=3) for name, params in PROBE_CHANGES.items()),
         *(Spec(PENDULUM, "pcac", 2_000_000, label=f"pcac-normalized-probes{n}-2M", params=params, seeds=3) for n, params in NORMALIZED_PROBES.items()),
         *(Spec(PENDULUM, "pcac", 2_000_000, label=f"pcac-normalized-neuron-{init}-2M", params=params, seeds=3) for init, params in NORMALIZED_NEURON.items()),
+        *(Spec(PENDULUM, "cmp_ss_pcac", 2_000_000, label=f"cmp_ss_pcac-lin_lr_both-neuron-{init}-2M", params=params, seeds=3) for init, params in COMPARING_NEURON.items()),
     ],
 }
 ABLATIONS = ("ablation-nstep", "ablation-actors", "ablation-pcac", "ablation-comparing", "ablation-comparing-2M", "ablation-probes", "ablation-embeddings")
