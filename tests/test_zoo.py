@@ -219,6 +219,15 @@ def test_every_yml_entry_builds_a_model(tmp_path, monkeypatch, algo, env_id, con
         assert manager.eval_env_kwargs == {"max_episode_steps": None}
 
 
+def test_linear_schedules_of_both_learning_rates(tmp_path, monkeypatch):
+    # What `-params learning_rate:"'lin_1e-4'" critic_learning_rate:"'lin_1e-3'"` passes to the manager
+    monkeypatch.chdir(tmp_path)
+    manager = make_manager("cmp_ss_pcac", "Pendulum-v1", tmp_path, hyperparams={"learning_rate": "lin_1e-4", "critic_learning_rate": "lin_1e-3"})
+    model, _ = manager.setup_experiment()
+    assert [model.lr_schedule(progress) for progress in (1.0, 0.5, 0.0)] == pytest.approx([1e-4, 5e-5, 0.0])
+    assert [model.critic_lr_schedule(progress) for progress in (1.0, 0.5, 0.0)] == pytest.approx([1e-3, 5e-4, 0.0])
+
+
 def test_keys_fix_value_input(tmp_path):
     assert set(ALGOS) >= {"pcac", "ss_pcac", "sa_pcac", "nstep_pcac", "cmp_pcac", "cmp_ss_pcac", "pssvf", "psvf", "pavf", "td3"}
     for key, value_input in [("pcac", "state"), ("ss_pcac", "start_state"), ("sa_pcac", "state_action"), ("cmp_ss_pcac", "start_state")]:
