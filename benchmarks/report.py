@@ -102,7 +102,7 @@ ABLATION_PUBLISHED = {
     "(`pcac-normalized-probes128-2M`, `pcac-normalized-probes10-2M`), the probe counts of thesis 4.5, and with the "
     "neuron embedding (512 neuron vectors, Table 5) instead, its input neuron vectors initialised Xavier-uniform or "
     "standard normal (`pcac-normalized-neuron-xavier-2M`, `pcac-normalized-neuron-normal-2M`, thesis 4.5's two "
-    "initialisations); and the best Comparing variant (`cmp_ss_pcac-lin_lr_both-2M`, see `ablation-comparing-2M`) "
+    "initialisations); and the Comparing variant `cmp_ss_pcac-lin_lr_both-2M` (see `ablation-comparing-2M`, it learns on every seed) "
     "with the neuron embedding of thesis 4.5 (124-d neuron vectors), both initialisations "
     "(`cmp_ss_pcac-lin_lr_both-neuron-xavier-2M`, `cmp_ss_pcac-lin_lr_both-neuron-normal-2M`). A variant without a "
     "row below was not run.",

@@ -101,8 +101,8 @@ NORMALIZED_NEURON = {
     init: {**NORMALIZED, "embedding": "'neuron'", "embedding_kwargs": f"dict(embedding_dim=512, input_init='{init}')"}
     for init in INPUT_INITS
 }
-# The neuron embedding with thesis 4.5's 124-d neuron vectors on the best Comparing variant, which learns Pendulum
-# here within 2M steps (the 512-d State PCAC runs above had not by then, at four times the cost per step)
+# The neuron embedding with thesis 4.5's 124-d neuron vectors on a Comparing variant that learns Pendulum here within
+# 2M steps on every seed (the 512-d State PCAC runs above had not by then, at four times the cost per step)
 COMPARING_NEURON = {
     init: {
         **LINEAR_ACTOR_AND_CRITIC_LR,
