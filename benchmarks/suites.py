@@ -95,22 +95,24 @@ NORM_OBS_LINEAR_ACTOR_LR = {"normalize": NORMALIZED["normalize"], **LINEAR_ACTOR
 LINEAR_ACTOR_AND_CRITIC_LR = {**LINEAR_ACTOR_LR, "critic_learning_rate": "'lin_1e-3'"}
 # The standardised State PCAC with that decay, against its late swings (2 of 5 seeds of `pcac-normalized-2M`)
 NORMALIZED_LINEAR_ACTOR_LR = {**NORMALIZED, **LINEAR_ACTOR_LR}
+
+
+def neuron_embedding(params: dict[str, str], embedding_dim: int) -> dict[str, dict[str, str]]:
+    """
+    :param params: The run's other hyperparameters
+    :param embedding_dim: Number of neuron vectors
+    :return: ``params`` with the neuron embedding, for each initialisation of its input neuron vectors
+    """
+    kwargs = "dict(embedding_dim={}, input_init='{}')"
+    return {init: {**params, "embedding": "'neuron'", "embedding_kwargs": kwargs.format(embedding_dim, init)} for init in INPUT_INITS}
+
+
 # The neuron embedding (Table 5's 512 neuron vectors) on the standardised State PCAC, with both initialisations of
 # the input neuron vectors whose probe states thesis 4.5 plots (issue 6, item 5)
-NORMALIZED_NEURON = {
-    init: {**NORMALIZED, "embedding": "'neuron'", "embedding_kwargs": f"dict(embedding_dim=512, input_init='{init}')"}
-    for init in INPUT_INITS
-}
+NORMALIZED_NEURON = neuron_embedding(NORMALIZED, 512)
 # The neuron embedding with thesis 4.5's 124-d neuron vectors on a Comparing variant that learns Pendulum here within
 # 2M steps on every seed (the 512-d State PCAC runs above had not by then, at four times the cost per step)
-COMPARING_NEURON = {
-    init: {
-        **LINEAR_ACTOR_AND_CRITIC_LR,
-        "embedding": "'neuron'",
-        "embedding_kwargs": f"dict(embedding_dim=124, input_init='{init}')",
-    }
-    for init in INPUT_INITS
-}
+COMPARING_NEURON = neuron_embedding(LINEAR_ACTOR_AND_CRITIC_LR, 124)
 
 # State PCAC with each policy embedding at the settings the thesis optimised for it (Table 5, Pendulum: thesis 4.3,
 # Figure 8, there 10 runs of 10M steps); here at the 2M steps of the issue's State PCAC target
