@@ -93,6 +93,8 @@ NORM_OBS_LINEAR_ACTOR_LR = {"normalize": NORMALIZED["normalize"], **LINEAR_ACTOR
 # The critic's learning rate (embedding included) decayed linearly to 0 as well, so that the fingerprints and the
 # comparisons the actor climbs stop moving by the end too
 LINEAR_ACTOR_AND_CRITIC_LR = {**LINEAR_ACTOR_LR, "critic_learning_rate": "'lin_1e-3'"}
+# Both: the standardisation that learns early (about 600k steps) and the two decays that hold the end still
+NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR = {"normalize": NORMALIZED["normalize"], **LINEAR_ACTOR_AND_CRITIC_LR}
 # The standardised State PCAC with that decay, against its late swings (2 of 5 seeds of `pcac-normalized-2M`)
 NORMALIZED_LINEAR_ACTOR_LR = {**NORMALIZED, **LINEAR_ACTOR_LR}
 
@@ -171,6 +173,7 @@ SUITES: dict[str, list[Spec]] = {
         Spec(PENDULUM, "cmp_ss_pcac", 2_000_000, label="cmp_ss_pcac-margin-lin_lr-2M", params=MARGIN_LINEAR_ACTOR_LR),
         Spec(PENDULUM, "cmp_ss_pcac", 2_000_000, label="cmp_ss_pcac-norm_obs-lin_lr-2M", params=NORM_OBS_LINEAR_ACTOR_LR),
         Spec(PENDULUM, "cmp_ss_pcac", 2_000_000, label="cmp_ss_pcac-lin_lr_both-2M", params=LINEAR_ACTOR_AND_CRITIC_LR),
+        Spec(PENDULUM, "cmp_ss_pcac", 2_000_000, label="cmp_ss_pcac-norm_obs-lin_lr_both-2M", params=NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR),
     ],
     "ablation-embeddings": [
         Spec(PENDULUM, "pcac", 2_000_000, label=f"pcac-{name}-2M", params=params, seeds=3) for name, params in TABLE5_EMBEDDINGS.items()
