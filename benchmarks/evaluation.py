@@ -10,8 +10,9 @@ from typing import Optional
 
 import numpy as np
 from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.env_util import make_vec_env
 from stable_baselines3.common.evaluation import evaluate_policy
-from stable_baselines3.common.vec_env import VecEnv, sync_envs_normalization
+from stable_baselines3.common.vec_env import VecEnv, VecNormalize, sync_envs_normalization
 
 CURVE_COLUMNS = ["env_steps", "wall_s", "eval_mean", "eval_std", "eval_episodes", "actors_mean", "cpu_s"]
 
@@ -107,3 +108,21 @@ class TimedEvalCallback(BaseCallback):
         self._next_eval = (self.num_timesteps // self.eval_freq + 1) * self.eval_freq
         self._eval_wall += time.perf_counter() - start_wall
         self._eval_cpu += time.process_time() - start_cpu
+
+
+def saved_eval_env(model_path: Path, env_id: str, seed: int) -> VecEnv:
+    """
+    :param model_path: A model saved by the zoo (``<folder>/<env_id>.zip``)
+    :param env_id: Its environment, built at the registered episode length
+    :param seed: Seed of the evaluation env
+    :return: A one-env evaluation env, under the ``VecNormalize`` statistics the zoo saved with the model
+        (``<folder>/<env_id>/vecnormalize.pkl``: frozen, rewards not normalised) if it saved any
+    """
+    env = make_vec_env(env_id, seed=seed)
+    stats = model_path.parent / env_id / "vecnormalize.pkl"
+    if not stats.exists():
+        return env
+    normalization = VecNormalize.load(str(stats), env)
+    normalization.training = False
+    normalization.norm_reward = False
+    return normalization

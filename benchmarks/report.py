@@ -373,6 +373,35 @@ def critic_diagnostics(path: Path) -> str:
     )
 
 
+def final_policies(path: Path, summary: pd.DataFrame) -> str:
+    """
+    :param path: ``final_policies.csv`` of :mod:`benchmarks.final_policies`
+    :param summary: The summary rows (for the runs' own final evaluation of the same seeds)
+    :return: Per run label and episode count, the final policies' returns over seeds, with the command
+    """
+    rows = pd.read_csv(path)
+    header = ["variant", "seeds", "episodes per seed", "final eval (own, 10 episodes)", "final policy re-evaluated",
+              "per seed", "10th percentile (mean over seeds)", "date"]  # fmt: skip
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for (env, algo, episodes), group in rows.groupby(["env", "algo", "episodes"], sort=False):
+        group = group.sort_values("seed")
+        own = summary[(summary.env == env) & (summary.algo == algo) & summary.seed.isin(group.seed)]
+        lines.append(
+            f"| `{algo}` | {seed_list(list(group.seed))} | {episodes} | {own.eval_mean.mean():.1f} +/- {own.eval_mean.std(ddof=0):.1f} | "
+            f"**{group.eval_mean.mean():.1f} +/- {group.eval_mean.std(ddof=0):.1f}** | "
+            f"{', '.join(f'{value:.1f}' for value in group.eval_mean)} | {group.eval_p10.mean():.1f} | {group.date.max()} |"
+        )
+    algos = " ".join(dict.fromkeys(rows.algo))
+    episodes = " ".join(str(value) for value in sorted(set(rows.episodes)))
+    return (
+        f"`python -m benchmarks.final_policies --algos {algos} --episodes {episodes}` (evaluation seed "
+        f"{', '.join(str(value) for value in sorted(set(rows.eval_seed)))}): each seed's model as saved at the end of "
+        "training, evaluated deterministically again on more episodes, from the same start states for every model; "
+        "beside it the runs' own final evaluation (10 episodes) of the same seeds. Mean +/- std over seeds of each "
+        "seed's mean.\n\n" + "\n".join(lines)
+    )
+
+
 def update_headline(readme: Path, headline: str) -> None:
     """
     Replace the text between the ``HEADLINE_MARKERS`` of ``readme`` with ``headline``.
@@ -443,6 +472,8 @@ def report(results: Path, output: Path, embeddings: Path, readme: Optional[Path]
     if (results / "critic_diagnostics.csv").exists():
         parts += ["## What State PCAC's critic knows about the actor's neighbourhood (Pendulum-v1)",
                   critic_diagnostics(results / "critic_diagnostics.csv")]  # fmt: skip
+    if (results / "final_policies.csv").exists():
+        parts += ["## Final policies on more evaluation episodes", final_policies(results / "final_policies.csv", summary)]
     if embeddings.exists():
         parts.append(embeddings.read_text().strip())
     text = "\n\n".join(parts) + "\n"

@@ -134,16 +134,12 @@ def saved_normalization(model_path: Path, seed: int) -> Optional[Any]:
     :return: The evaluation env under the ``VecNormalize`` statistics the zoo saved with the model (not
         updated, rewards not normalised), or None if it saved none
     """
-    from stable_baselines3.common.env_util import make_vec_env
     from stable_baselines3.common.vec_env import VecNormalize
 
-    stats = model_path.parent / ENV_ID / "vecnormalize.pkl"
-    if not stats.exists():
-        return None
-    normalization = VecNormalize.load(str(stats), make_vec_env(ENV_ID, seed=seed))
-    normalization.training = False
-    normalization.norm_reward = False
-    return normalization
+    from benchmarks.evaluation import saved_eval_env
+
+    env = saved_eval_env(model_path, ENV_ID, seed)
+    return env if isinstance(env, VecNormalize) else None
 
 
 def probe_row(
