@@ -380,7 +380,7 @@ def final_policies(path: Path, summary: pd.DataFrame) -> str:
     :return: Per run label and episode count, the final policies' returns over seeds, with the command
     """
     rows = pd.read_csv(path)
-    header = ["variant", "seeds", "episodes per seed", "final eval (own, 10 episodes)", "final policy re-evaluated",
+    header = ["variant", "seeds", "episodes per seed", "final eval (own)", "final policy re-evaluated",
               "per seed", "10th percentile (mean over seeds)", "date"]  # fmt: skip
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     for (env, algo, episodes), group in rows.groupby(["env", "algo", "episodes"], sort=False):
@@ -391,14 +391,16 @@ def final_policies(path: Path, summary: pd.DataFrame) -> str:
             f"**{group.eval_mean.mean():.1f} +/- {group.eval_mean.std(ddof=0):.1f}** | "
             f"{', '.join(f'{value:.1f}' for value in group.eval_mean)} | {group.eval_p10.mean():.1f} | {group.date.max()} |"
         )
-    algos = " ".join(dict.fromkeys(rows.algo))
-    episodes = " ".join(str(value) for value in sorted(set(rows.episodes)))
+    commands = ", ".join(
+        f"`python -m benchmarks.final_policies --algos {' '.join(dict.fromkeys(group.algo))} --episodes {episodes}`"
+        for episodes, group in rows.groupby("episodes")
+    )
+    own_episodes = "/".join(str(value) for value in sorted(set(summary[summary.algo.isin(rows.algo)].eval_episodes)))
     return (
-        f"`python -m benchmarks.final_policies --algos {algos} --episodes {episodes}` (evaluation seed "
-        f"{', '.join(str(value) for value in sorted(set(rows.eval_seed)))}): each seed's model as saved at the end of "
-        "training, evaluated deterministically again on more episodes, from the same start states for every model; "
-        "beside it the runs' own final evaluation (10 episodes) of the same seeds. Mean +/- std over seeds of each "
-        "seed's mean.\n\n" + "\n".join(lines)
+        f"{commands} (evaluation seed {', '.join(str(value) for value in sorted(set(rows.eval_seed)))}): each "
+        "seed's model as saved at the end of training, evaluated deterministically again on more episodes, from the "
+        f"same start states for every model; beside it the runs' own final evaluation ({own_episodes} episodes) of "
+        "the same seeds. Mean +/- std over seeds of each seed's mean.\n\n" + "\n".join(lines)
     )
 
 
