@@ -85,8 +85,9 @@ def final_policy_rows(
         spec = find_spec(env, label)
         if spec is None:
             raise ValueError(f"--algos: no benchmark suite has a run labelled {label!r} on {env}")
-        for summary_row in (row for row in finished if row["algo"] == label):
-            seed = int(summary_row["seed"])
+        # A seed trained again (a longer budget) has several summary rows; its saved model is the latest run's
+        latest = {int(row["seed"]): row for row in finished if row["algo"] == label}
+        for seed, summary_row in latest.items():
             if (env, label, seed, episodes) in done:
                 continue
             model_path = saved_model_path(logs, env, label, spec.key, seed)
