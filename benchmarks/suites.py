@@ -95,6 +95,13 @@ NORM_OBS_LINEAR_ACTOR_LR = {"normalize": NORMALIZED["normalize"], **LINEAR_ACTOR
 LINEAR_ACTOR_AND_CRITIC_LR = {**LINEAR_ACTOR_LR, "critic_learning_rate": "'lin_1e-3'"}
 # Both: the standardisation that learns early (about 600k steps) and the two decays that hold the end still
 NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR = {"normalize": NORMALIZED["normalize"], **LINEAR_ACTOR_AND_CRITIC_LR}
+# That variant with a two-layer actor (64-64 instead of the thesis's 64): its final policies fail to swing up from
+# part of the start states (a tenth of 100 episodes below about -270), which a sharper policy may fix; the
+# fingerprints do not depend on the actor's size
+TWO_LAYER_ACTOR_NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR = {
+    **NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR,
+    "policy_kwargs": "dict(net_arch=dict(pi=[64, 64], vf=[512, 512, 512]))",
+}
 # The standardised State PCAC with that decay, against its late swings (2 of 5 seeds of `pcac-normalized-2M`)
 NORMALIZED_LINEAR_ACTOR_LR = {**NORMALIZED, **LINEAR_ACTOR_LR}
 
@@ -174,6 +181,13 @@ SUITES: dict[str, list[Spec]] = {
         Spec(PENDULUM, "cmp_ss_pcac", 2_000_000, label="cmp_ss_pcac-norm_obs-lin_lr-2M", params=NORM_OBS_LINEAR_ACTOR_LR),
         Spec(PENDULUM, "cmp_ss_pcac", 2_000_000, label="cmp_ss_pcac-lin_lr_both-2M", params=LINEAR_ACTOR_AND_CRITIC_LR),
         Spec(PENDULUM, "cmp_ss_pcac", 2_000_000, label="cmp_ss_pcac-norm_obs-lin_lr_both-2M", params=NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR),
+        Spec(
+            PENDULUM,
+            "cmp_ss_pcac",
+            2_000_000,
+            label="cmp_ss_pcac-norm_obs-lin_lr_both-actor64x64-2M",
+            params=TWO_LAYER_ACTOR_NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR,
+        ),
     ],
     "ablation-embeddings": [
         Spec(PENDULUM, "pcac", 2_000_000, label=f"pcac-{name}-2M", params=params, seeds=3) for name, params in TABLE5_EMBEDDINGS.items()
