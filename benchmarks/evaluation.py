@@ -6,8 +6,9 @@ the training process with the evaluations left out, one curve row per evaluation
 import csv
 import time
 from pathlib import Path
-from typing import Optional
+from typing import Callable, Optional
 
+import gymnasium as gym
 import numpy as np
 from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.env_util import make_vec_env
@@ -110,15 +111,18 @@ class TimedEvalCallback(BaseCallback):
         self._eval_cpu += time.process_time() - start_cpu
 
 
-def saved_eval_env(model_path: Path, env_id: str, seed: int) -> VecEnv:
+def saved_eval_env(
+    model_path: Path, env_id: str, seed: int, wrapper_class: Optional[Callable[[gym.Env], gym.Env]] = None
+) -> VecEnv:
     """
     :param model_path: A model saved by the zoo (``<folder>/<env_id>.zip``)
     :param env_id: Its environment, built at the registered episode length
     :param seed: Seed of the evaluation env
+    :param wrapper_class: Gymnasium wrapper around the env, inside the normalisation (None: none)
     :return: A one-env evaluation env, under the ``VecNormalize`` statistics the zoo saved with the model
         (``<folder>/<env_id>/vecnormalize.pkl``: frozen, rewards not normalised) if it saved any
     """
-    env = make_vec_env(env_id, seed=seed)
+    env = make_vec_env(env_id, seed=seed, wrapper_class=wrapper_class)
     stats = model_path.parent / env_id / "vecnormalize.pkl"
     if not stats.exists():
         return env

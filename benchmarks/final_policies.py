@@ -7,6 +7,9 @@ episodes, under the ``VecNormalize`` statistics saved with it, from the same sta
 model (one evaluation seed). One row per (env, label, seed, episodes) goes to
 ``benchmarks/results/final_policies.csv``: ``env, algo, seed, env_steps, episodes, eval_seed, eval_mean,
 eval_std, eval_p10, eval_min, date`` (``eval_p10``: the 10th percentile of the episode returns).
+On Pendulum-v1 each episode also gets a row in ``benchmarks/results/final_policy_episodes.csv``: ``env, algo,
+seed, episodes, eval_seed, episode, episode_return, start_angle, start_velocity, max_abs_angle`` (angles from
+upright, in radians; :class:`PendulumAngles`), to see from which start states a policy loses its return.
 Finished rows are skipped, so the script resumes::
 
     python -m benchmarks.final_policies --algos cmp_ss_pcac-lin_lr_both-2M cmp_ss_pcac-norm_obs-lin_lr-2M
@@ -15,16 +18,53 @@ Finished rows are skipped, so the script resumes::
 import argparse
 import datetime
 from pathlib import Path
-from typing import Any
+from typing import Any, SupportsFloat
 
+import gymnasium as gym
 import numpy as np
 
 from benchmarks.results_csv import append_rows, finished_keys
 from benchmarks.run import LOGS, RESULTS, read_csv
-from benchmarks.suites import find_spec
+from benchmarks.suites import PENDULUM, find_spec
 
 COLUMNS = ["env", "algo", "seed", "env_steps", "episodes", "eval_seed", "eval_mean", "eval_std", "eval_p10", "eval_min", "date"]
+EPISODE_COLUMNS = ["env", "algo", "seed", "episodes", "eval_seed", "episode", "episode_return", "start_angle",
+                   "start_velocity", "max_abs_angle"]  # fmt: skip
 EVAL_SEED = 1_000
+
+
+class PendulumAngles(gym.Wrapper):
+    """
+    Record, for every episode of Pendulum (observation: cosine and sine of the angle from upright, angular
+    velocity), the start angle and angular velocity and the largest absolute angle the pendulum reaches. A
+    pendulum that starts above the horizontal and reaches past pi/2 was let fall and swung up again, not held.
+
+    :param env: A Pendulum env
+    """
+
+    def __init__(self, env: gym.Env) -> None:
+        super().__init__(env)
+        self.episodes: list[dict[str, float]] = []
+
+    @staticmethod
+    def angle(observation: np.ndarray) -> float:
+        """
+        :param observation: A Pendulum observation
+        :return: Its angle from upright, in (-pi, pi]
+        """
+        return float(np.arctan2(observation[1], observation[0]))
+
+    def reset(self, **kwargs: Any) -> tuple[np.ndarray, dict[str, Any]]:
+        observation, info = self.env.reset(**kwargs)
+        angle = self.angle(observation)
+        self.episodes.append(dict(start_angle=angle, start_velocity=float(observation[2]), max_abs_angle=abs(angle)))
+        return observation, info
+
+    def step(self, action: np.ndarray) -> tuple[np.ndarray, SupportsFloat, bool, bool, dict[str, Any]]:
+        observation, reward, terminated, truncated, info = self.env.step(action)
+        episode = self.episodes[-1]
+        episode["max_abs_angle"] = max(episode["max_abs_angle"], abs(self.angle(observation)))
+        return observation, reward, terminated, truncated, info
 
 
 def saved_model_path(logs: Path, env: str, label: str, key: str, seed: int) -> Path:
@@ -39,14 +79,16 @@ def saved_model_path(logs: Path, env: str, label: str, key: str, seed: int) -> P
     return logs / env / label / f"seed{seed}" / key / f"{env}_1" / f"{env}.zip"
 
 
-def evaluate_saved(model_path: Path, key: str, env: str, episodes: int, eval_seed: int) -> np.ndarray:
+def evaluate_saved(
+    model_path: Path, key: str, env: str, episodes: int, eval_seed: int
+) -> tuple[np.ndarray, list[dict[str, float]]]:
     """
     :param model_path: A model saved by the zoo
     :param key: Its zoo key
     :param env: Its environment id
     :param episodes: Deterministic evaluation episodes
     :param eval_seed: Seed of the evaluation env (the same start states for every model)
-    :return: The episode returns
+    :return: The episode returns and, on Pendulum-v1, each episode's angles (:class:`PendulumAngles`; else none)
     """
     import torch as th
     from rl_zoo3.utils import ALGOS
@@ -57,17 +99,29 @@ def evaluate_saved(model_path: Path, key: str, env: str, episodes: int, eval_see
 
     th.set_num_threads(1)
     register()
-    eval_env = saved_eval_env(model_path, env, eval_seed)
+    angles = env == PENDULUM
+    eval_env = saved_eval_env(model_path, env, eval_seed, wrapper_class=PendulumAngles if angles else None)
     model = ALGOS[key].load(model_path, env=eval_env)
     returns, _ = evaluate_policy(model, eval_env, n_eval_episodes=episodes, deterministic=True, return_episode_rewards=True)
-    return np.asarray(returns, dtype=float)
+    # One env: episodes end in the order they start; the reset after the last one starts an episode not run
+    starts = eval_env.get_attr("episodes")[0][:episodes] if angles else []
+    return np.asarray(returns, dtype=float), starts
+
+
+def evaluation_key(row: dict[str, str]) -> tuple[str, str, int, int]:
+    """
+    :param row: A row of ``final_policies.csv`` or ``final_policy_episodes.csv``
+    :return: Its evaluation: env, label, seed, episodes
+    """
+    return row["env"], row["algo"], int(row["seed"]), int(row["episodes"])
 
 
 def final_policy_rows(
     env: str, labels: list[str], episodes: int, eval_seed: int, results: Path, logs: Path
 ) -> list[dict[str, Any]]:
     """
-    Evaluate the saved final model of every finished seed of ``labels`` not yet in ``final_policies.csv``.
+    Evaluate the saved final model of every finished seed of ``labels`` not yet in ``final_policies.csv`` (on
+    Pendulum-v1: or not yet in ``final_policy_episodes.csv``).
 
     :param env: Environment id
     :param labels: Run labels (``benchmarks.suites``)
@@ -75,10 +129,10 @@ def final_policy_rows(
     :param eval_seed: Seed of the evaluation env
     :param results: Folder of ``summary.csv`` and ``final_policies.csv``
     :param logs: The zoo's log folder of :mod:`benchmarks.run`
-    :return: The new rows (also appended to ``final_policies.csv`` one by one)
+    :return: The rows of the models evaluated (appended to ``final_policies.csv`` one by one, unless it had them)
     """
-    path = results / "final_policies.csv"
-    done = finished_keys(path, lambda row: (row["env"], row["algo"], int(row["seed"]), int(row["episodes"])))
+    path, episodes_path = results / "final_policies.csv", results / "final_policy_episodes.csv"
+    done, done_episodes = finished_keys(path, evaluation_key), finished_keys(episodes_path, evaluation_key)
     finished = [row for row in read_csv(results / "summary.csv") if row["env"] == env]
     rows = []
     for label in labels:
@@ -88,20 +142,29 @@ def final_policy_rows(
         # A seed trained again (a longer budget) has several summary rows; its saved model is the latest run's
         latest = {int(row["seed"]): row for row in finished if row["algo"] == label}
         for seed, summary_row in latest.items():
-            if (env, label, seed, episodes) in done:
+            run_key = (env, label, seed, episodes)
+            if run_key in done and (env != PENDULUM or run_key in done_episodes):
                 continue
             model_path = saved_model_path(logs, env, label, spec.key, seed)
             if not model_path.exists():
                 print(f"{label} seed {seed}: no saved model at {model_path}, skipped", flush=True)
                 continue
-            returns = evaluate_saved(model_path, spec.key, env, episodes, eval_seed)
+            returns, starts = evaluate_saved(model_path, spec.key, env, episodes, eval_seed)
             row = dict(
                 env=env, algo=label, seed=seed, env_steps=summary_row["env_steps"], episodes=episodes, eval_seed=eval_seed,
                 eval_mean=round(float(returns.mean()), 2), eval_std=round(float(returns.std()), 2),
                 eval_p10=round(float(np.percentile(returns, 10)), 2), eval_min=round(float(returns.min()), 2),
                 date=datetime.date.today().isoformat(),
             )  # fmt: skip
-            append_rows(path, COLUMNS, [row])
+            if run_key not in done:
+                append_rows(path, COLUMNS, [row])
+            if starts:
+                episode_rows = [
+                    dict(env=env, algo=label, seed=seed, episodes=episodes, eval_seed=eval_seed, episode=index,
+                         episode_return=round(float(value), 2), **{name: round(angle, 4) for name, angle in start.items()})
+                    for index, (value, start) in enumerate(zip(returns, starts))
+                ]  # fmt: skip
+                append_rows(episodes_path, EPISODE_COLUMNS, episode_rows)
             print(row, flush=True)
             rows.append(row)
     return rows

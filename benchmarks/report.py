@@ -406,6 +406,40 @@ def final_policies(path: Path, summary: pd.DataFrame) -> str:
     )
 
 
+def final_policy_angles(path: Path) -> str:
+    """
+    :param path: ``final_policy_episodes.csv`` of :mod:`benchmarks.final_policies` (Pendulum-v1)
+    :return: Per run label, the final policies' mean episode return by start angle, and how often a pendulum that
+        started above the horizontal went past it
+    """
+    episodes = pd.read_csv(path)
+    quarter = np.minimum((episodes.start_angle.abs() // (np.pi / 4)).astype(int), 3)
+    episodes = episodes.assign(quarter=quarter)
+    bins = ["abs. start angle < pi/4", "pi/4 - pi/2", "pi/2 - 3pi/4", "3pi/4 - pi"]
+    header = ["variant", "seeds", "episodes per seed", "all", *bins, "past the horizontal from above it"]
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for (algo, count), group in episodes.groupby(["algo", "episodes"], sort=False):
+        seeds = sorted(set(group.seed))
+        cells = []
+        for index in range(len(bins)):
+            in_bin = group[group.quarter == index]
+            cells.append(f"{in_bin.episode_return.mean():.1f} ({len(in_bin) // len(seeds)})" if len(in_bin) else "-")
+        above = group[group.start_angle.abs() < np.pi / 2]
+        fell = (above.max_abs_angle > np.pi / 2).mean()
+        lines.append(
+            f"| `{algo}` | {seed_list(seeds)} | {count} | {group.episode_return.mean():.1f} | {' | '.join(cells)} | "
+            f"{100 * fell:.0f}% of {len(above) // len(seeds)} |"
+        )
+    return (
+        "The same evaluations, episode by episode (`benchmarks/results/final_policy_episodes.csv`): the mean "
+        "return over the seeds' episodes by the pendulum's start angle from upright (in brackets: episodes per seed "
+        "in that range; the start states are the same for every model), and the share of the episodes that started "
+        "above the horizontal in which the pendulum went below it (let fall and swung up again rather than held; with "
+        "Pendulum-v1's torque limit of 2 a pendulum at rest can be held only within about 0.41 rad of upright).\n\n"
+        + "\n".join(lines)
+    )
+
+
 def update_headline(readme: Path, headline: str) -> None:
     """
     Replace the text between the ``HEADLINE_MARKERS`` of ``readme`` with ``headline``.
@@ -478,6 +512,8 @@ def report(results: Path, output: Path, embeddings: Path, readme: Optional[Path]
                   critic_diagnostics(results / "critic_diagnostics.csv")]  # fmt: skip
     if (results / "final_policies.csv").exists():
         parts += ["## Final policies on more evaluation episodes", final_policies(results / "final_policies.csv", summary)]
+        if (results / "final_policy_episodes.csv").exists():
+            parts.append(final_policy_angles(results / "final_policy_episodes.csv"))
     if embeddings.exists():
         parts.append(embeddings.read_text().strip())
     text = "\n\n".join(parts) + "\n"

@@ -4,6 +4,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import gymnasium as gym
 import numpy as np
 import pandas as pd
 import pytest
@@ -15,7 +16,14 @@ from stable_baselines3.common.vec_env import VecNormalize  # noqa: E402
 
 from benchmarks import report  # noqa: E402
 from benchmarks.evaluation import saved_eval_env  # noqa: E402
-from benchmarks.final_policies import COLUMNS, evaluate_saved, final_policy_rows, saved_model_path  # noqa: E402
+from benchmarks.final_policies import (  # noqa: E402
+    COLUMNS,
+    EPISODE_COLUMNS,
+    PendulumAngles,
+    evaluate_saved,
+    final_policy_rows,
+    saved_model_path,
+)
 from benchmarks.run import read_csv  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -43,10 +51,11 @@ def test_saved_policy_is_evaluated_under_its_statistics_from_fixed_start_states(
     assert isinstance(env, VecNormalize) and not env.training and not env.norm_reward
     # The statistics are the run's, not fresh ones
     assert not np.allclose(env.obs_rms.var, 1.0)
-    first = evaluate_saved(model_path, "pcac", "Pendulum-v1", episodes=2, eval_seed=3)
-    again = evaluate_saved(model_path, "pcac", "Pendulum-v1", episodes=2, eval_seed=3)
+    first, starts = evaluate_saved(model_path, "pcac", "Pendulum-v1", episodes=2, eval_seed=3)
+    again, starts_again = evaluate_saved(model_path, "pcac", "Pendulum-v1", episodes=2, eval_seed=3)
     assert first.shape == (2,) and np.all(first < 0)
     np.testing.assert_allclose(first, again)
+    assert len(starts) == 2 and starts == starts_again and starts[0] != starts[1]
     # Without saved statistics the env is the plain one
     assert not isinstance(saved_eval_env(finished_run / "elsewhere" / "Pendulum-v1.zip", "Pendulum-v1", seed=3), VecNormalize)
 
@@ -60,8 +69,20 @@ def test_rows_are_written_once_per_seed_and_episode_count(finished_run):
     row = written[0]
     assert (row["algo"], row["seed"], row["env_steps"], row["episodes"], row["eval_seed"]) == ("pcac", "0", "400", "3", "5")
     assert float(row["eval_min"]) <= float(row["eval_p10"]) <= float(row["eval_mean"]) < 0
+    episodes = read_csv(results / "final_policy_episodes.csv")
+    assert list(episodes[0]) == EPISODE_COLUMNS and [int(episode["episode"]) for episode in episodes] == [0, 1, 2]
+    returns = [float(episode["episode_return"]) for episode in episodes]
+    assert np.mean(returns) == pytest.approx(float(row["eval_mean"]), abs=0.01)
+    for episode in episodes:
+        start, largest = abs(float(episode["start_angle"])), float(episode["max_abs_angle"])
+        assert start <= largest <= np.pi and abs(float(episode["start_velocity"])) <= 1.0
     assert final_policy_rows("Pendulum-v1", ["pcac"], episodes=3, eval_seed=5, results=results, logs=logs) == []
     assert len(read_csv(results / "final_policies.csv")) == 1
+    # A seed evaluated before the episodes were recorded gets its episodes, not a second row
+    (results / "final_policy_episodes.csv").unlink()
+    assert len(final_policy_rows("Pendulum-v1", ["pcac"], episodes=3, eval_seed=5, results=results, logs=logs)) == 1
+    assert len(read_csv(results / "final_policies.csv")) == 1
+    assert read_csv(results / "final_policy_episodes.csv") == episodes
     with pytest.raises(ValueError, match="--algos: no benchmark suite has a run labelled 'nope'"):
         final_policy_rows("Pendulum-v1", ["nope"], episodes=3, eval_seed=5, results=results, logs=logs)
 
@@ -80,3 +101,33 @@ def test_report_table_sets_the_runs_own_final_evaluation_beside_the_re_evaluatio
     assert "--algos pcac --episodes 100" in text and "evaluation seed 1000" in text
     line = next(line for line in text.splitlines() if line.startswith("| `pcac`"))
     assert line == "| `pcac` | 0,1 | 100 | -200.0 +/- 50.0 | **-230.0 +/- 70.0** | -160.0, -300.0 | -450.0 | 2026-12-16 |"
+
+
+def test_pendulum_angles_record_the_start_state_and_a_fall():
+    env = PendulumAngles(gym.make("Pendulum-v1"))
+    for seed in range(20):
+        observation, _ = env.reset(seed=seed)
+        angle, velocity = env.unwrapped.state
+        if abs(angle) < np.pi / 2:
+            break
+    episode = env.episodes[-1]
+    assert episode["start_angle"] == pytest.approx(angle) and episode["start_velocity"] == pytest.approx(velocity)
+    assert episode["max_abs_angle"] == pytest.approx(abs(angle))
+    # Without torque a pendulum that starts above the horizontal falls past it
+    for _ in range(100):
+        env.step(np.zeros(1, dtype=np.float32))
+    assert episode["max_abs_angle"] > np.pi / 2
+    env.reset(seed=0)
+    assert len(env.episodes) == seed + 2
+
+
+def test_report_breaks_the_returns_down_by_start_angle(tmp_path):
+    path = tmp_path / "final_policy_episodes.csv"
+    # Two seeds, two episodes each: one near upright and held, one from below the horizontal
+    pd.DataFrame(
+        dict(env="Pendulum-v1", algo="pcac", seed=[0, 0, 1, 1], episodes=2, eval_seed=1000, episode=[0, 1, 0, 1],
+             episode_return=[-10.0, -300.0, -30.0, -500.0], start_angle=[0.3, -3.0, 0.3, -3.0],
+             start_velocity=0.5, max_abs_angle=[0.3, 3.1, 2.0, 3.1])
+    ).to_csv(path, index=False)  # fmt: skip
+    line = next(line for line in report.final_policy_angles(path).splitlines() if line.startswith("| `pcac`"))
+    assert line == "| `pcac` | 0,1 | 2 | -210.0 | -20.0 (1) | - | - | -400.0 (1) | 50% of 1 |"
