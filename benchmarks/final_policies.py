@@ -102,6 +102,8 @@ def evaluate_saved(
     angles = env == PENDULUM
     eval_env = saved_eval_env(model_path, env, eval_seed, wrapper_class=PendulumAngles if angles else None)
     model = ALGOS[key].load(model_path, env=eval_env)
+    # Loading seeds the env with the model's training seed (SB3's set_random_seed): seed it again
+    eval_env.seed(eval_seed)
     returns, _ = evaluate_policy(model, eval_env, n_eval_episodes=episodes, deterministic=True, return_episode_rewards=True)
     # One env: episodes end in the order they start; the reset after the last one starts an episode not run
     starts = eval_env.get_attr("episodes")[0][:episodes] if angles else []

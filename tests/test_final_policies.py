@@ -12,6 +12,7 @@ import pytest
 pytest.importorskip("rl_zoo3", reason="the zoo extra is not installed: pip install -e .[zoo]")
 pytest.importorskip("rliable", reason="the bench extra is not installed: pip install -e .[bench]")
 
+from stable_baselines3.common.env_util import make_vec_env  # noqa: E402
 from stable_baselines3.common.vec_env import VecNormalize  # noqa: E402
 
 from benchmarks import report  # noqa: E402
@@ -56,6 +57,11 @@ def test_saved_policy_is_evaluated_under_its_statistics_from_fixed_start_states(
     assert first.shape == (2,) and np.all(first < 0)
     np.testing.assert_allclose(first, again)
     assert len(starts) == 2 and starts == starts_again and starts[0] != starts[1]
+    # The start states are the evaluation seed's, whatever seed the model was trained with
+    observation = make_vec_env("Pendulum-v1", seed=3).reset()[0]
+    assert starts[0]["start_angle"] == pytest.approx(float(np.arctan2(observation[1], observation[0])), abs=1e-6)
+    other = evaluate_saved(model_path, "pcac", "Pendulum-v1", episodes=2, eval_seed=4)[1]
+    assert other[0]["start_angle"] != starts[0]["start_angle"]
     # Without saved statistics the env is the plain one
     assert not isinstance(saved_eval_env(finished_run / "elsewhere" / "Pendulum-v1.zip", "Pendulum-v1", seed=3), VecNormalize)
 
