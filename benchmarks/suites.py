@@ -102,6 +102,9 @@ TWO_LAYER_ACTOR_NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR = {
     **NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR,
     "policy_kwargs": "dict(net_arch=dict(pi=[64, 64], vf=[512, 512, 512]))",
 }
+# The two-layer actor learns by about 300k steps, then its returns fall back by several hundred from about 1M on
+# (seeds 0, 1): the same with half the actor's learning rate, decayed linearly from 5e-5
+TWO_LAYER_HALF_ACTOR_LR = {**TWO_LAYER_ACTOR_NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR, "learning_rate": "'lin_5e-5'"}
 # The standardised State PCAC with that decay, against its late swings (2 of 5 seeds of `pcac-normalized-2M`)
 NORMALIZED_LINEAR_ACTOR_LR = {**NORMALIZED, **LINEAR_ACTOR_LR}
 
@@ -187,6 +190,13 @@ SUITES: dict[str, list[Spec]] = {
             2_000_000,
             label="cmp_ss_pcac-norm_obs-lin_lr_both-actor64x64-2M",
             params=TWO_LAYER_ACTOR_NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR,
+        ),
+        Spec(
+            PENDULUM,
+            "cmp_ss_pcac",
+            2_000_000,
+            label="cmp_ss_pcac-norm_obs-lin_lr_both-actor64x64-lr5e-5-2M",
+            params=TWO_LAYER_HALF_ACTOR_LR,
         ),
     ],
     "ablation-embeddings": [
