@@ -376,6 +376,11 @@ def critic_diagnostics(path: Path) -> str:
     )
 
 
+def mean_std_text(values: pd.Series) -> str:
+    """:return: ``mean +/- std`` over the values (population std), or ``mean (1 seed)`` for one value"""
+    return f"{values.mean():.1f} +/- {values.std(ddof=0):.1f}" if len(values) > 1 else f"{values.mean():.1f} (1 seed)"
+
+
 def final_policies(path: Path, summary: pd.DataFrame) -> str:
     """
     :param path: ``final_policies.csv`` of :mod:`benchmarks.final_policies`
@@ -390,8 +395,8 @@ def final_policies(path: Path, summary: pd.DataFrame) -> str:
         group = group.sort_values("seed")
         own = summary[(summary.env == env) & (summary.algo == algo) & summary.seed.isin(group.seed)]
         lines.append(
-            f"| `{algo}` | {seed_list(list(group.seed))} | {episodes} | {own.eval_mean.mean():.1f} +/- {own.eval_mean.std(ddof=0):.1f} | "
-            f"**{group.eval_mean.mean():.1f} +/- {group.eval_mean.std(ddof=0):.1f}** | "
+            f"| `{algo}` | {seed_list(list(group.seed))} | {episodes} | {mean_std_text(own.eval_mean)} | "
+            f"**{mean_std_text(group.eval_mean)}** | "
             f"{', '.join(f'{value:.1f}' for value in group.eval_mean)} | {group.eval_p10.mean():.1f} | {group.date.max()} |"
         )
     commands = ", ".join(

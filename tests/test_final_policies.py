@@ -107,6 +107,10 @@ def test_report_table_sets_the_runs_own_final_evaluation_beside_the_re_evaluatio
     assert "--algos pcac --episodes 100" in text and "evaluation seed 1000" in text
     line = next(line for line in text.splitlines() if line.startswith("| `pcac`"))
     assert line == "| `pcac` | 0,1 | 100 | -200.0 +/- 50.0 | **-230.0 +/- 70.0** | -160.0, -300.0 | -450.0 | 2026-12-16 |"
+    # One seed: no spread to show
+    pd.read_csv(path).assign(algo="td3").head(1).to_csv(path, index=False)
+    line = next(line for line in report.final_policies(path, summary.assign(algo="td3")).splitlines() if line.startswith("| `td3`"))
+    assert line == "| `td3` | 0 | 100 | -150.0 (1 seed) | **-160.0 (1 seed)** | -160.0 | -200.0 | 2026-12-16 |"
 
 
 def test_pendulum_angles_record_the_start_state_and_a_fall():
