@@ -95,9 +95,9 @@ NORM_OBS_LINEAR_ACTOR_LR = {"normalize": NORMALIZED["normalize"], **LINEAR_ACTOR
 LINEAR_ACTOR_AND_CRITIC_LR = {**LINEAR_ACTOR_LR, "critic_learning_rate": "'lin_1e-3'"}
 # Both: the standardisation that learns early (about 600k steps) and the two decays that hold the end still
 NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR = {"normalize": NORMALIZED["normalize"], **LINEAR_ACTOR_AND_CRITIC_LR}
-# That variant with a two-layer actor (64-64 instead of the thesis's 64): its final policies fail to swing up from
-# part of the start states (a tenth of 100 episodes below about -270), which a sharper policy may fix; the
-# fingerprints do not depend on the actor's size
+# That variant with a two-layer actor (64-64 instead of the thesis's 64): its final policies lose most against
+# TD3's on swing-ups from below (`benchmarks.final_policies`, by start angle), which a sharper policy may speed up;
+# the fingerprints do not depend on the actor's size
 TWO_LAYER_ACTOR_NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR = {
     **NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR,
     "policy_kwargs": "dict(net_arch=dict(pi=[64, 64], vf=[512, 512, 512]))",
