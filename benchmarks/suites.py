@@ -105,6 +105,10 @@ TWO_LAYER_ACTOR_NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR = {
 # The two-layer actor learns by about 300k steps, then its returns fall back by several hundred from about 1M on
 # (seeds 0, 1): the same with half the actor's learning rate, decayed linearly from 5e-5
 TWO_LAYER_HALF_ACTOR_LR = {**TWO_LAYER_ACTOR_NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR, "learning_rate": "'lin_5e-5'"}
+# The best variant with undiscounted start-state returns: over Pendulum's fixed 200 steps they are the evaluated
+# return itself, where gamma 0.99 weighs the second half of an episode (the end of a slow swing-up from below, where
+# the final policies lose most against TD3's) at 0.37 to 0.13
+UNDISCOUNTED_NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR = {**NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR, "gamma": "1.0"}
 # The standardised State PCAC with that decay, against its late swings (2 of 5 seeds of `pcac-normalized-2M`)
 NORMALIZED_LINEAR_ACTOR_LR = {**NORMALIZED, **LINEAR_ACTOR_LR}
 
@@ -197,6 +201,13 @@ SUITES: dict[str, list[Spec]] = {
             2_000_000,
             label="cmp_ss_pcac-norm_obs-lin_lr_both-actor64x64-lr5e-5-2M",
             params=TWO_LAYER_HALF_ACTOR_LR,
+        ),
+        Spec(
+            PENDULUM,
+            "cmp_ss_pcac",
+            2_000_000,
+            label="cmp_ss_pcac-norm_obs-lin_lr_both-gamma1-2M",
+            params=UNDISCOUNTED_NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR,
         ),
     ],
     "ablation-embeddings": [
