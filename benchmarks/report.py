@@ -91,8 +91,10 @@ ABLATION_PUBLISHED = {
     "decayed linearly from 1e-3 to 0 as well (`lin_lr_both`), and with both decays and the observation "
     "standardisation (`norm_obs-lin_lr_both`), and that with a two-layer actor of 64-64 units instead of the "
     "thesis's 64 (`norm_obs-lin_lr_both-actor64x64`, toward faster swing-ups from the bottom), and that at half the "
-    "actor's learning rate, decayed linearly from 5e-5 (`norm_obs-lin_lr_both-actor64x64-lr5e-5`). A variant "
-    "without a row below was not run.",
+    "actor's learning rate, decayed linearly from 5e-5 (`norm_obs-lin_lr_both-actor64x64-lr5e-5`), and "
+    "`norm_obs-lin_lr_both` with undiscounted start-state returns (`norm_obs-lin_lr_both-gamma1`, gamma 1 instead of "
+    "0.99: over Pendulum's fixed 200 steps the compared return is then the evaluated one). A variant without a row "
+    "below was not run.",
     "ablation-embeddings": "Thesis 4.3, Figure 8 (Pendulum-v0, 10 runs of 10M steps each): State PCAC with the flat "
     "parameter vector (`flat`), the neuron embedding (`neuron`, 512 dimensions) and fingerprinting (`fingerprint`, 512 "
     "learned probes), each at the hyperparameters the thesis optimised for it (Table 5; fingerprint: Table 1 with a 2M "
