@@ -109,6 +109,9 @@ TWO_LAYER_HALF_ACTOR_LR = {**TWO_LAYER_ACTOR_NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR
 # return itself, where gamma 0.99 weighs the second half of an episode (the end of a slow swing-up from below, where
 # the final policies lose most against TD3's) at 0.37 to 0.13
 UNDISCOUNTED_NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR = {**NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR, "gamma": "1.0"}
+# The best variant with four actors sharing the critic (thesis 5.3: the returns rise and the volatility falls with the
+# number of actors; the best actor is evaluated), against the single seeds that settle far below the others
+FOUR_ACTORS_NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR = {**NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR, "n_actors": "4"}
 # The standardised State PCAC with that decay, against its late swings (2 of 5 seeds of `pcac-normalized-2M`)
 NORMALIZED_LINEAR_ACTOR_LR = {**NORMALIZED, **LINEAR_ACTOR_LR}
 
@@ -208,6 +211,13 @@ SUITES: dict[str, list[Spec]] = {
             2_000_000,
             label="cmp_ss_pcac-norm_obs-lin_lr_both-gamma1-2M",
             params=UNDISCOUNTED_NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR,
+        ),
+        Spec(
+            PENDULUM,
+            "cmp_ss_pcac",
+            2_000_000,
+            label="cmp_ss_pcac-norm_obs-lin_lr_both-actors4-2M",
+            params=FOUR_ACTORS_NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR,
         ),
     ],
     "ablation-embeddings": [
