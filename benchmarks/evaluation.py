@@ -15,6 +15,8 @@ from stable_baselines3.common.env_util import make_vec_env
 from stable_baselines3.common.evaluation import evaluate_policy
 from stable_baselines3.common.vec_env import VecEnv, VecNormalize, sync_envs_normalization
 
+from benchmarks.checkpoint import Checkpoint, save_checkpoint
+
 CURVE_COLUMNS = ["env_steps", "wall_s", "eval_mean", "eval_std", "eval_episodes", "actors_mean", "cpu_s"]
 
 
@@ -31,12 +33,23 @@ class TimedEvalCallback(BaseCallback):
     ``actors_mean`` the mean over actors (thesis 5.3, Figures 15 and 16); otherwise ``actors_mean``
     equals ``eval_mean``.
 
+    With ``checkpoints``, an evaluation that comes ``checkpoint_interval_s`` or more of training time
+    after the last checkpoint also writes one (:mod:`benchmarks.checkpoint`; its time is left out like
+    the evaluations'). Started with ``resume_from`` (the model loaded from that checkpoint, ``learn``
+    called with the whole budget as rl-zoo3 does), the callback sets the model's step count back to the
+    checkpoint's, so that training and the schedules go on from there, and continues its curve and
+    training time instead of starting a new curve.
+
     :param eval_env: Evaluation env, at the registered episode length
     :param eval_freq: Evaluation period in env steps
     :param n_eval_episodes: Deterministic episodes per evaluation (per actor)
     :param curve_path: CSV file the rows go to (overwritten when training starts)
     :param max_wall_s: Stop training once the training time reaches this many seconds (None: no limit)
     :param verbose: Print each row when > 0
+    :param checkpoints: Checkpoint folder of the run (None: no checkpoints)
+    :param checkpoint_interval_s: Least training time between two checkpoints, in seconds
+    :param env_id: Env id of the run (where the checkpoint puts the normalisation statistics)
+    :param resume_from: The checkpoint the model was loaded from (None: a new run)
     """
 
     def __init__(
@@ -47,15 +60,26 @@ class TimedEvalCallback(BaseCallback):
         curve_path: Path,
         max_wall_s: Optional[float] = None,
         verbose: int = 0,
+        checkpoints: Optional[Path] = None,
+        checkpoint_interval_s: float = 600.0,
+        env_id: str = "",
+        resume_from: Optional[Checkpoint] = None,
     ) -> None:
         super().__init__(verbose)
         if eval_freq <= 0 or n_eval_episodes <= 0:
             raise ValueError(f"eval_freq and n_eval_episodes must be > 0, got {eval_freq} and {n_eval_episodes}")
+        if checkpoint_interval_s < 0:
+            raise ValueError(f"checkpoint_interval_s must be >= 0, got {checkpoint_interval_s}")
         self.eval_env = eval_env
         self.eval_freq = eval_freq
         self.n_eval_episodes = n_eval_episodes
         self.curve_path = Path(curve_path)
         self.max_wall_s = max_wall_s
+        self.checkpoints = checkpoints
+        self.checkpoint_interval_s = checkpoint_interval_s
+        self.env_id = env_id
+        self.resume_from = resume_from
+        self._last_checkpoint_wall = 0.0
         self._start_wall = 0.0
         self._start_cpu = 0.0
         self._eval_wall = 0.0
@@ -73,11 +97,35 @@ class TimedEvalCallback(BaseCallback):
         )
 
     def _on_training_start(self) -> None:
+        if self.resume_from is not None:
+            self._resume(self.resume_from)
+            return
         self.curve_path.parent.mkdir(parents=True, exist_ok=True)
         with open(self.curve_path, "w", newline="") as file:
             csv.writer(file).writerow(CURVE_COLUMNS)
         self._start_wall, self._start_cpu = time.perf_counter(), time.process_time()
         self._evaluate()
+
+    def _resume(self, checkpoint: Checkpoint) -> None:
+        """
+        Continue the step count, the curve and the training time of ``checkpoint``: rows written after it
+        (by the stopped process) are dropped, and the next evaluation is the schedule's next one.
+
+        :param checkpoint: The checkpoint the model was loaded from
+        """
+        # ``learn`` (reset_num_timesteps=True) has just reset the count; its loop runs to the whole budget
+        self.model.num_timesteps = self.model._num_timesteps_at_start = checkpoint.env_steps
+        self.num_timesteps = checkpoint.env_steps
+        with open(self.curve_path, newline="") as file:
+            rows = list(csv.reader(file))
+        kept = [rows[0], *(row for row in rows[1:] if int(row[0]) <= checkpoint.env_steps)]
+        with open(self.curve_path, "w", newline="") as file:
+            csv.writer(file).writerows(kept)
+        self._start_wall = time.perf_counter() - checkpoint.wall_s
+        self._start_cpu = time.process_time() - checkpoint.cpu_s
+        self._last_checkpoint_wall = checkpoint.wall_s
+        self._last_eval_step = self.num_timesteps
+        self._next_eval = (self.num_timesteps // self.eval_freq + 1) * self.eval_freq
 
     def _on_step(self) -> bool:
         if self.num_timesteps >= self._next_eval:
@@ -105,6 +153,10 @@ class TimedEvalCallback(BaseCallback):
             csv.writer(file).writerow(row)
         if self.verbose > 0:
             print(dict(zip(CURVE_COLUMNS, row)), flush=True)
+        due = wall_s - self._last_checkpoint_wall >= self.checkpoint_interval_s
+        if self.checkpoints is not None and self.num_timesteps > 0 and due:
+            save_checkpoint(self.checkpoints, self.model, self.env_id, wall_s, cpu_s)
+            self._last_checkpoint_wall = wall_s
         self._last_eval_step = self.num_timesteps
         self._next_eval = (self.num_timesteps // self.eval_freq + 1) * self.eval_freq
         self._eval_wall += time.perf_counter() - start_wall

@@ -14,9 +14,11 @@ evaluations excluded) and, once finished, one row to ``<results>/summary.csv`` (
 env_steps, wall_s, eval_mean, eval_std, eval_episodes, date``: the final evaluation).
 
 Finished runs (a summary row that reached the budget, or the training-time limit) are skipped. A
-run stopped mid-way restarts from scratch the next time: its zoo logs (``<logs>/<env>/<label>/seed<k>/``)
-are wiped, and results are written only when it finishes, each file replaced atomically. Stopping
-the runner (Ctrl-C, SIGTERM) stops its training processes.
+run checkpoints itself at evaluations, at most once per ``--checkpoint-interval`` seconds of training
+(:mod:`benchmarks.checkpoint`, in ``<logs>/<env>/<label>/seed<k>/checkpoints/``): stopped mid-way, it
+resumes from its latest checkpoint the next time (the rest of its zoo logs wiped), or from scratch
+when it has none. Results are written only when a run finishes, each file replaced atomically; its
+checkpoints are then deleted. Stopping the runner (Ctrl-C, SIGTERM) stops its training processes.
 """
 
 import argparse
@@ -36,6 +38,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Optional
 
+from benchmarks.checkpoint import latest_checkpoint
 from benchmarks.suites import SUITES, Spec
 
 REPO = Path(__file__).resolve().parents[1]
@@ -43,6 +46,7 @@ RESULTS = REPO / "benchmarks" / "results"
 LOGS = REPO / "logs" / "benchmarks"
 SUMMARY_COLUMNS = ["env", "algo", "seed", "env_steps", "wall_s", "eval_mean", "eval_std", "eval_episodes", "date"]
 MAX_WORKERS = 2
+CHECKPOINT_INTERVAL_S = 600.0
 
 
 @dataclass(frozen=True)
@@ -55,6 +59,7 @@ class Run:
     :param eval_episodes: Deterministic episodes per evaluation
     :param max_wall_s: Training-time limit in seconds (None: none)
     :param extra_params: Hyperparameters added to the spec's (``name:value`` strings)
+    :param checkpoint_interval_s: Least training time between two checkpoints, in seconds
     """
 
     spec: Spec
@@ -64,14 +69,16 @@ class Run:
     eval_episodes: int
     max_wall_s: Optional[float] = None
     extra_params: tuple[str, ...] = ()
+    checkpoint_interval_s: float = CHECKPOINT_INTERVAL_S
 
     def command(self, curve: Path, log_folder: Path) -> list[str]:
         """
         :param curve: Learning-curve CSV the training process writes
-        :param log_folder: The zoo's log folder
+        :param log_folder: The zoo's log folder (its ``checkpoints`` subfolder: the run's checkpoints)
         :return: The training command
         """
         command = [sys.executable, "-m", "benchmarks.zoo_train", "--curve", str(curve)]
+        command += ["--checkpoints", str(log_folder / "checkpoints"), "--checkpoint-interval", str(self.checkpoint_interval_s)]
         if self.max_wall_s is not None:
             command += ["--max-wall", str(self.max_wall_s)]
         command += [
@@ -179,18 +186,36 @@ class Runner:
 
     def train(self, run: Run) -> dict[str, object]:
         """
-        Train one run from scratch in a subprocess and publish its curve.
+        Train one run in a subprocess, from its latest checkpoint or from scratch, and publish its curve.
 
         :param run: The run
         :return: Its summary row
         """
         log_folder = self.log_folder(run)
-        shutil.rmtree(log_folder, ignore_errors=True)
-        log_folder.mkdir(parents=True)
+        checkpoints = log_folder / "checkpoints"
         curve = log_folder / "curve.csv"
+        command = run.command(curve, log_folder)
+        # The checkpoints' run: the same training command (budget, schedule, hyperparameters), interpreter aside
+        command_file = checkpoints / "command.txt"
+        checkpoint = latest_checkpoint(checkpoints)
+        resumed = (
+            checkpoint is not None and curve.exists() and command_file.exists() and command_file.read_text() == " ".join(command[1:])
+        )
+        kept = {checkpoints, curve, log_folder / "train.log"} if resumed else set()
+        for path in log_folder.glob("*"):
+            if path in kept:
+                continue
+            if path.is_dir():
+                shutil.rmtree(path)
+            else:
+                path.unlink()
+        checkpoints.mkdir(parents=True, exist_ok=True)
+        command_file.write_text(" ".join(command[1:]))
+        if resumed:
+            print(f"{run.spec.name} seed {run.seed} on {run.spec.env}: resuming at {checkpoint.env_steps} env steps", flush=True)
         env = {**os.environ, "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
-        with open(log_folder / "train.log", "w") as log:
-            process = subprocess.Popen(run.command(curve, log_folder), stdout=log, stderr=subprocess.STDOUT, cwd=REPO, env=env)
+        with open(log_folder / "train.log", "a" if resumed else "w") as log:
+            process = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, cwd=REPO, env=env)
             with self._lock:
                 self._processes.add(process)
             returncode = process.wait()
@@ -203,6 +228,7 @@ class Runner:
         if not run.is_done([dict(final, env=run.spec.env, algo=run.spec.name, seed=str(run.seed))]):
             raise RuntimeError(f"{run.spec.name} seed {run.seed} on {run.spec.env} stopped at {final['env_steps']} env steps")
         write_atomically(self.curve_path(run), curve.read_text())
+        shutil.rmtree(checkpoints, ignore_errors=True)
         return dict(
             env=run.spec.env,
             algo=run.spec.name,
@@ -268,7 +294,10 @@ def plan(args: argparse.Namespace, summary_rows: list[dict[str, str]]) -> list[R
             print(f"skipping {spec.name} on {spec.env}: no finished PCVF run to match its wall-clock (or pass --max-wall)")
             continue
         seeds = args.seeds if args.seeds is not None else range(spec.seeds)
-        runs += [Run(spec, seed, budget, eval_freq, args.eval_episodes, max_wall, tuple(args.params)) for seed in seeds]
+        runs += [
+            Run(spec, seed, budget, eval_freq, args.eval_episodes, max_wall, tuple(args.params), args.checkpoint_interval)
+            for seed in seeds
+        ]
     return runs
 
 
@@ -283,6 +312,9 @@ def main() -> None:
     parser.add_argument("--eval-freq", type=int, default=None, help="evaluation period in env steps (overrides --n-evals)")
     parser.add_argument("--max-wall", type=float, default=None, help="training-time limit in seconds for every run")
     parser.add_argument("--params", nargs="+", default=[], help="extra hyperparameters name:value (the zoo's -params)")
+    parser.add_argument(
+        "--checkpoint-interval", type=float, default=CHECKPOINT_INTERVAL_S, help="least training seconds between checkpoints"
+    )
     parser.add_argument("--workers", type=int, default=1, choices=range(1, MAX_WORKERS + 1), help="parallel training processes")
     parser.add_argument("--results", type=Path, default=RESULTS, help="results folder")
     parser.add_argument("--logs", type=Path, default=LOGS, help="folder of the zoo's logs (not committed)")
@@ -291,6 +323,8 @@ def main() -> None:
     for name in ("timesteps", "n_evals", "eval_freq", "eval_episodes"):
         if getattr(args, name) is not None and getattr(args, name) <= 0:
             parser.error(f"--{name.replace('_', '-')} must be > 0")
+    if args.checkpoint_interval < 0:
+        parser.error(f"--checkpoint-interval must be >= 0, got {args.checkpoint_interval}")
 
     runner = Runner(args.results.resolve(), args.logs.resolve(), args.workers)
     summary_rows = read_csv(runner.summary)

@@ -8,6 +8,7 @@ import subprocess
 import sys
 import time
 from pathlib import Path
+from typing import Callable
 
 import numpy as np
 import pytest
@@ -16,11 +17,14 @@ pytest.importorskip("rl_zoo3", reason="the zoo extra is not installed: pip insta
 pytest.importorskip("rliable", reason="the bench extra is not installed: pip install -e .[bench]")
 
 from rl_zoo3.utils import StoreDict  # noqa: E402
+from stable_baselines3.common.save_util import load_from_pkl  # noqa: E402
 
 from benchmarks import report  # noqa: E402
+from benchmarks.checkpoint import latest_checkpoint  # noqa: E402
 from benchmarks.evaluation import CURVE_COLUMNS, TimedEvalCallback  # noqa: E402
 from benchmarks.run import SUMMARY_COLUMNS, Run, append_summary, matched_wall, plan, read_csv  # noqa: E402
 from benchmarks.suites import SUITES, Spec  # noqa: E402
+from sb3_pcvf import PCAC  # noqa: E402
 from sb3_pcvf.exp_manager import PCVFExperimentManager  # noqa: E402
 from sb3_pcvf.zoo import register  # noqa: E402
 
@@ -66,26 +70,95 @@ def test_tiny_run_writes_curve_and_summary_then_is_skipped(tmp_path):
     assert [r["env_steps"] for r in read_csv(tmp_path / "results" / "summary.csv")] == ["400", "600"]
 
 
-def test_stopped_runner_stops_its_run_and_records_nothing(tmp_path):
-    process = subprocess.Popen(runner_command(tmp_path, 10_000_000, "--eval-freq", "200"), cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
-    curve = tmp_path / "logs" / "Pendulum-v1" / "pcac" / "seed0" / "curve.csv"
+def stop_runner_after(process: subprocess.Popen, done: Callable[[], bool]) -> None:
+    """SIGTERM the runner ``process`` once ``done()`` holds (the test fails if it exits or takes too long first)."""
     try:
         deadline = time.time() + 240
-        while not (curve.exists() and len(curve.read_text().splitlines()) > 2):
-            assert time.time() < deadline and process.poll() is None, "the run did not start evaluating"
-            time.sleep(0.5)
+        while not done():
+            assert time.time() < deadline and process.poll() is None, "the run did not get there"
+            time.sleep(0.1)
     finally:
         process.send_signal(signal.SIGTERM)
         process.wait(timeout=60)
+
+
+def test_stopped_runner_stops_its_run_and_records_nothing(tmp_path):
+    command = runner_command(tmp_path, 10_000_000, "--eval-freq", "200", "--checkpoint-interval", "0")
+    process = subprocess.Popen(command, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    curve = tmp_path / "logs" / "Pendulum-v1" / "pcac" / "seed0" / "curve.csv"
+    stop_runner_after(process, lambda: latest_checkpoint(curve.parent / "checkpoints") is not None)
     time.sleep(2)
     size = curve.stat().st_size
     time.sleep(3)
     assert curve.stat().st_size == size, "the training process kept running"
     assert not (tmp_path / "results" / "summary.csv").exists()
     assert not (tmp_path / "results" / "Pendulum-v1" / "pcac" / "seed0.csv").exists()
-    # The next start wipes the stale logs and trains from scratch
-    run_runner(tmp_path)
+    # Another budget is another run: the next start wipes the stale logs and checkpoints, trains from scratch
+    out = run_runner(tmp_path)
+    assert "resuming" not in out
     assert [int(r["env_steps"]) for r in read_csv(curve)] == [0, 200, 400]
+    assert not (curve.parent / "checkpoints").exists()
+
+
+def test_stopped_run_resumes_from_its_checkpoint(tmp_path):
+    command = runner_command(tmp_path, 60_000, "--eval-freq", "3000", "--checkpoint-interval", "0")
+    checkpoints = tmp_path / "logs" / "Pendulum-v1" / "pcac" / "seed0" / "checkpoints"
+    process = subprocess.Popen(command, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    stop_runner_after(process, lambda: latest_checkpoint(checkpoints) is not None)
+    checkpoint = latest_checkpoint(checkpoints)
+    assert checkpoint is not None and 0 < checkpoint.env_steps < 60_000
+    assert not (tmp_path / "results" / "summary.csv").exists()
+
+    result = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert f"resuming at {checkpoint.env_steps} env steps" in result.stdout
+    curve = read_csv(tmp_path / "results" / "Pendulum-v1" / "pcac" / "seed0.csv")
+    # The schedule once over, rows of the stopped process after its checkpoint dropped, training time continued
+    assert [int(row["env_steps"]) for row in curve] == list(range(0, 60_001, 3000))
+    walls = [float(row["wall_s"]) for row in curve]
+    assert walls == sorted(walls) and walls[-1] >= checkpoint.wall_s
+    summary = read_csv(tmp_path / "results" / "summary.csv")
+    assert [row["env_steps"] for row in summary] == ["60000"]
+    assert not checkpoints.exists()
+    # The zoo's final model (where final_policies looks for it) counts every step, the stopped run's too
+    model = PCAC.load(tmp_path / "logs" / "Pendulum-v1" / "pcac" / "seed0" / "pcac" / "Pendulum-v1_1" / "Pendulum-v1.zip")
+    assert model.num_timesteps == 60_000
+
+
+@pytest.mark.parametrize(
+    "algo, params",
+    [("td3", ["policy_kwargs:dict(net_arch=[8])", "learning_starts:100"]), ("pcac", [*TINY, "normalize:True"])],
+    ids=["td3-replay_buffer", "pcac-vecnormalize"],
+)
+def test_checkpoint_carries_replay_buffer_and_normalization(tmp_path, algo, params):
+    checkpoints = tmp_path / "checkpoints"
+
+    def train(budget: int) -> str:
+        command = [
+            sys.executable, "-m", "benchmarks.zoo_train", "--curve", str(tmp_path / "curve.csv"), "--checkpoints", str(checkpoints),
+            "--checkpoint-interval", "0", "--algo", algo, "--env", "Pendulum-v1", "-n", str(budget), "--seed", "0",
+            "--eval-freq", "300", "--eval-episodes", "1", "-f", str(tmp_path / "logs"), "--num-threads", "1", "-params", *params,
+        ]  # fmt: skip
+        result = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=300)
+        assert result.returncode == 0, result.stdout + result.stderr
+        return result.stdout
+
+    assert "Loading pretrained agent" not in train(600)
+    # The checkpoint at 600 steps, continued to 1200 (as a stopped run resumes)
+    out = train(1200)
+    assert "Loading pretrained agent" in out
+    checkpoint = latest_checkpoint(checkpoints)
+    assert checkpoint is not None and checkpoint.env_steps == 1200
+    assert [int(row["env_steps"]) for row in read_csv(tmp_path / "curve.csv")] == [0, 300, 600, 900, 1200]
+    if algo == "td3":
+        assert "Loading replay buffer" in out
+        replay_buffer = load_from_pkl(checkpoint.folder / "replay_buffer.pkl")
+        # Both halves' transitions (SB3 stores a step's transition after its callback: one per checkpoint is in flight)
+        assert 1200 - 2 <= replay_buffer.size() <= 1200
+    else:
+        assert "Loading saved VecNormalize stats" in out
+        statistics = load_from_pkl(checkpoint.folder / "Pendulum-v1" / "vecnormalize.pkl")
+        assert statistics.obs_rms.count > 1200
 
 
 ABLATION_SPECS = [spec for specs in SUITES.values() for spec in specs if spec.params]
@@ -124,7 +197,10 @@ def test_every_ablation_change_reaches_the_model(tmp_path, monkeypatch, spec):
     ],
 )
 def test_algos_select_labels_and_keys_without_a_label(suite, algos, expected):
-    args = argparse.Namespace(suite=suite, algos=algos, seeds=[0], timesteps=None, eval_freq=None, n_evals=20, max_wall=None, eval_episodes=10, params=[])
+    args = argparse.Namespace(
+        suite=suite, algos=algos, seeds=[0], timesteps=None, eval_freq=None, n_evals=20, max_wall=None, eval_episodes=10,
+        params=[], checkpoint_interval=600.0,
+    )  # fmt: skip
     assert [run.spec.name for run in plan(args, [])] == expected
 
 
