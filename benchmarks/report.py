@@ -63,7 +63,11 @@ ABLATION_PUBLISHED = {
     "ablation-nstep": "Thesis Fig. 13 (Pendulum-v0, 100 runs): n = 50 and n = 100 learn faster than State PCAC, "
     "n = 25 (8 policies per rollout) gains nothing or loses.",
     "ablation-actors": "Thesis Fig. 15 (Pendulum-v0): returns rise and their spread shrinks with the number of actors, "
-    "8-16 actors about -200 (best actor); Fig. 16: the mean over actors does not improve.",
+    "8-16 actors about -200 (best actor); Fig. 16: the mean over actors does not improve. Here on the best comparing "
+    "variant at 2M steps (`cmp_ss_pcac-norm_obs-lin_lr_both-2M`, see `ablation-comparing-2M`; State PCAC at the "
+    "thesis's settings does not learn by 1M here) with 1, 2, 4, 8 and 16 actors sharing its critic, every actor updated "
+    "at each actor step; the final eval is the best actor's on the same 10 episodes (as in the thesis, biased upward), "
+    "beside the mean over actors.",
     "ablation-pcac": "Not in the thesis: State PCAC at the thesis's settings (`pcac`) against one change each "
     "(`benchmarks/suites.py`, `PCAC_CHANGES`): `normalized` (observations standardised by VecNormalize for policy "
     "and critic, Monte Carlo targets by running statistics, as the thesis's published code does), `time_feature` (sb3-contrib's TimeFeatureWrapper tells policy and "
@@ -93,8 +97,11 @@ ABLATION_PUBLISHED = {
     "thesis's 64 (`norm_obs-lin_lr_both-actor64x64`, toward faster swing-ups from the bottom), and that at half the "
     "actor's learning rate, decayed linearly from 5e-5 (`norm_obs-lin_lr_both-actor64x64-lr5e-5`), and "
     "`norm_obs-lin_lr_both` with undiscounted start-state returns (`norm_obs-lin_lr_both-gamma1`, gamma 1 instead of "
-    "0.99: over Pendulum's fixed 200 steps the compared return is then the evaluated one). A variant without a row "
-    "below was not run.",
+    "0.99: over Pendulum's fixed 200 steps the compared return is then the evaluated one), and `norm_obs-lin_lr_both` "
+    "with four actors sharing the critic (`norm_obs-lin_lr_both-actors4`, thesis 5.3; its final eval is the best "
+    "actor's, chosen on the same 10 episodes as the thesis does, so it is biased upward: the 100-episode figures of "
+    "its final policies below use the actor the model picks itself, the best mean return of its actors' last "
+    "exploration episodes). A variant without a row below was not run.",
     "ablation-embeddings": "Thesis 4.3, Figure 8 (Pendulum-v0, 10 runs of 10M steps each): State PCAC with the flat "
     "parameter vector (`flat`), the neuron embedding (`neuron`, 512 dimensions) and fingerprinting (`fingerprint`, 512 "
     "learned probes), each at the hyperparameters the thesis optimised for it (Table 5; fingerprint: Table 1 with a 2M "

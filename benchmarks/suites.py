@@ -109,11 +109,25 @@ TWO_LAYER_HALF_ACTOR_LR = {**TWO_LAYER_ACTOR_NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR
 # return itself, where gamma 0.99 weighs the second half of an episode (the end of a slow swing-up from below, where
 # the final policies lose most against TD3's) at 0.37 to 0.13
 UNDISCOUNTED_NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR = {**NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR, "gamma": "1.0"}
-# The best variant with four actors sharing the critic (thesis 5.3: the returns rise and the volatility falls with the
-# number of actors; the best actor is evaluated), against the single seeds that settle far below the others
-FOUR_ACTORS_NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR = {**NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR, "n_actors": "4"}
 # The standardised State PCAC with that decay, against its late swings (2 of 5 seeds of `pcac-normalized-2M`)
 NORMALIZED_LINEAR_ACTOR_LR = {**NORMALIZED, **LINEAR_ACTOR_LR}
+
+
+def best_comparing_2m(n_actors: int, seeds: int = 5) -> Spec:
+    """
+    The best comparing variant at 2M steps (``norm_obs-lin_lr_both``) with ``n_actors`` actors sharing its critic
+    (thesis 5.3: returns rise and their spread shrinks with the number of actors; the best actor is evaluated).
+
+    :param n_actors: Number of actors (1: the variant itself)
+    :param seeds: Number of seeds
+    :return: Its spec
+    """
+    if n_actors == 1:
+        label, params = "cmp_ss_pcac-norm_obs-lin_lr_both-2M", NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR
+    else:
+        label = f"cmp_ss_pcac-norm_obs-lin_lr_both-actors{n_actors}-2M"
+        params = {**NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR, "n_actors": str(n_actors)}
+    return Spec(PENDULUM, "cmp_ss_pcac", 2_000_000, label=label, params=params, seeds=seeds)
 
 
 def neuron_embedding(params: dict[str, str], embedding_dim: int) -> dict[str, dict[str, str]]:
@@ -170,9 +184,9 @@ SUITES: dict[str, list[Spec]] = {
     "ablation-nstep": [
         Spec(PENDULUM, "nstep_pcac", 1_000_000, label=f"nstep_pcac-n{n}", params={"n_steps": str(n)}) for n in (25, 50, 100, 200)
     ],
-    "ablation-actors": [
-        Spec(PENDULUM, "pcac", 1_000_000, label=f"pcac-actors{n}", params={"n_actors": str(n)}) for n in (1, 2, 4, 8, 16)
-    ],
+    # On the best comparing variant (State PCAC at the thesis's settings does not learn by 1M here); one and four
+    # actors are runs of ablation-comparing-2M
+    "ablation-actors": [best_comparing_2m(n, seeds=5 if n in (1, 4) else 3) for n in (1, 2, 4, 8, 16)],
     "ablation-pcac": [
         Spec(PENDULUM, "pcac", 1_000_000, seeds=3),
         *(Spec(PENDULUM, "pcac", 1_000_000, label=f"pcac-{name}", params=params, seeds=3) for name, params in PCAC_CHANGES.items()),
@@ -190,7 +204,7 @@ SUITES: dict[str, list[Spec]] = {
         Spec(PENDULUM, "cmp_ss_pcac", 2_000_000, label="cmp_ss_pcac-margin-lin_lr-2M", params=MARGIN_LINEAR_ACTOR_LR),
         Spec(PENDULUM, "cmp_ss_pcac", 2_000_000, label="cmp_ss_pcac-norm_obs-lin_lr-2M", params=NORM_OBS_LINEAR_ACTOR_LR),
         Spec(PENDULUM, "cmp_ss_pcac", 2_000_000, label="cmp_ss_pcac-lin_lr_both-2M", params=LINEAR_ACTOR_AND_CRITIC_LR),
-        Spec(PENDULUM, "cmp_ss_pcac", 2_000_000, label="cmp_ss_pcac-norm_obs-lin_lr_both-2M", params=NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR),
+        best_comparing_2m(1),
         Spec(
             PENDULUM,
             "cmp_ss_pcac",
@@ -212,13 +226,8 @@ SUITES: dict[str, list[Spec]] = {
             label="cmp_ss_pcac-norm_obs-lin_lr_both-gamma1-2M",
             params=UNDISCOUNTED_NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR,
         ),
-        Spec(
-            PENDULUM,
-            "cmp_ss_pcac",
-            2_000_000,
-            label="cmp_ss_pcac-norm_obs-lin_lr_both-actors4-2M",
-            params=FOUR_ACTORS_NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR,
-        ),
+        # Four actors, against the single seeds that settle far below the others
+        best_comparing_2m(4),
     ],
     "ablation-embeddings": [
         Spec(PENDULUM, "pcac", 2_000_000, label=f"pcac-{name}-2M", params=params, seeds=3) for name, params in TABLE5_EMBEDDINGS.items()

@@ -286,7 +286,8 @@ def test_report_from_fake_csvs(tmp_path):
     for seed in range(5):
         rows.append(write_fake_run(results, "Pendulum-v1", "td3", seed, list(range(0, 20_001, 1000)), -150.0 - 10 * seed))
         rows.append(write_fake_run(results, "Pendulum-v1", "pcac", seed, list(range(0, 200_001, 10_000)), -400.0 + 20 * seed))
-        rows.append(write_fake_run(results, "Pendulum-v1", "pcac-actors2", seed, list(range(0, 1_000_001, 50_000)), -200.0))
+        two_actors = "cmp_ss_pcac-norm_obs-lin_lr_both-actors2-2M"
+        rows.append(write_fake_run(results, "Pendulum-v1", two_actors, seed, list(range(0, 2_000_001, 100_000)), -200.0))
     for seed in range(3):
         rows.append(write_fake_run(results, "HalfCheetah-v5", "cmp_pcac", seed, list(range(0, 3_000_001, 150_000)), 3000.0))
         rows.append(write_fake_run(results, "HalfCheetah-v5", "td3", seed, list(range(0, 300_001, 25_000)), 6000.0))
@@ -305,7 +306,7 @@ def test_report_from_fake_csvs(tmp_path):
     assert "--suite pendulum-pcvf --algos pcac --seeds 0 1 2 3 4 --timesteps 200000" in text
     assert "rl-zoo3 benchmark.md" in text and "thesis" in text
     assert "**0.50**" in text  # 3000 / 6000 at equal wall-clock
-    assert "-220.0 +/- 0.0" in text  # mean over actors of pcac-actors2
+    assert "-220.0 +/- 0.0" in text  # mean over actors of the 2-actor run
     # Last quarter of td3 seed 0: the evaluations at 15k..20k steps
     td3_curve = report.load_curves(results, "Pendulum-v1", "td3", [0])[0]
     assert report.last_quarter_mean(td3_curve) == pytest.approx(td3_curve.eval_mean.iloc[-6:].mean())
