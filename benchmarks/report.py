@@ -61,7 +61,8 @@ PUBLISHED: dict[tuple[str, str], str] = {
 # What the thesis reports for each ablation (read off its plots, /work/shared/ANCHORS.md and thesis 5.1, 5.3)
 ABLATION_PUBLISHED = {
     "ablation-nstep": "Thesis Fig. 13 (Pendulum-v0, 100 runs): n = 50 and n = 100 learn faster than State PCAC, "
-    "n = 25 (8 policies per rollout) gains nothing or loses.",
+    "n = 25 (8 policies per rollout) gains nothing or loses. Here n = 50, the thesis's setting (Table 6), is the "
+    "`nstep_pcac` run of the Pendulum-v1 table.",
     "ablation-actors": "Thesis Fig. 15 (Pendulum-v0): returns rise and their spread shrinks with the number of actors, "
     "8-16 actors about -200 (best actor); Fig. 16: the mean over actors does not improve. Here on the best comparing "
     "variant at 2M steps (`cmp_ss_pcac-norm_obs-lin_lr_both-2M`, see `ablation-comparing-2M`; State PCAC at the "

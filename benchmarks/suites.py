@@ -181,8 +181,12 @@ SUITES: dict[str, list[Spec]] = {
         # As long as the PCVF runs train (wall-clock), evaluated as often as them in env steps
         *(Spec(HALFCHEETAH, key, 3_000_000, seeds=3, eval_freq=25_000, match_wall=True) for key in ("td3", "ppo")),
     ],
+    # n = 50 is the yml's (thesis Table 6): the pendulum-pcvf run; the others on 3 seeds, as the other ablations
     "ablation-nstep": [
-        Spec(PENDULUM, "nstep_pcac", 1_000_000, label=f"nstep_pcac-n{n}", params={"n_steps": str(n)}) for n in (25, 50, 100, 200)
+        Spec(PENDULUM, "nstep_pcac", 1_000_000, label=f"nstep_pcac-n{n}", params={"n_steps": str(n)}, seeds=3)
+        if n != 50
+        else Spec(PENDULUM, "nstep_pcac", 1_000_000)
+        for n in (25, 50, 100, 200)
     ],
     # On the best comparing variant (State PCAC at the thesis's settings does not learn by 1M here); one and four
     # actors are runs of ablation-comparing-2M

@@ -192,7 +192,10 @@ def test_every_ablation_change_reaches_the_model(tmp_path, monkeypatch, spec):
     [
         ("ablation-probes", ["cmp_ss_pcac"], ["cmp_ss_pcac"]),
         ("ablation-probes", ["cmp_ss_pcac-probes10", "cmp_ss_pcac"], ["cmp_ss_pcac", "cmp_ss_pcac-probes10"]),
-        ("ablation-nstep", ["nstep_pcac"], ["nstep_pcac-n25", "nstep_pcac-n50", "nstep_pcac-n100", "nstep_pcac-n200"]),
+        ("ablation-embeddings", ["pcac"], ["pcac-flat-2M", "pcac-neuron-2M", "pcac-fingerprint-2M"]),
+        # n = 50 is the plain key's entry
+        ("ablation-nstep", ["nstep_pcac"], ["nstep_pcac"]),
+        ("ablation-nstep", ["nstep_pcac-n25", "nstep_pcac"], ["nstep_pcac-n25", "nstep_pcac"]),
         ("ablation-comparing-2M", ["cmp_ss_pcac-lin_lr-2M"], ["cmp_ss_pcac-lin_lr-2M"]),
     ],
 )
