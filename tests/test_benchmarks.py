@@ -20,7 +20,7 @@ from rl_zoo3.utils import StoreDict  # noqa: E402
 from stable_baselines3.common.save_util import load_from_pkl  # noqa: E402
 
 from benchmarks import report  # noqa: E402
-from benchmarks.checkpoint import latest_checkpoint  # noqa: E402
+from benchmarks.checkpoint import latest_checkpoint, save_checkpoint  # noqa: E402
 from benchmarks.evaluation import CURVE_COLUMNS, TimedEvalCallback  # noqa: E402
 from benchmarks.run import SUMMARY_COLUMNS, Run, append_summary, matched_wall, plan, read_csv  # noqa: E402
 from benchmarks.suites import SUITES, Spec  # noqa: E402
@@ -123,6 +123,22 @@ def test_stopped_run_resumes_from_its_checkpoint(tmp_path):
     # The zoo's final model (where final_policies looks for it) counts every step, the stopped run's too
     model = PCAC.load(tmp_path / "logs" / "Pendulum-v1" / "pcac" / "seed0" / "pcac" / "Pendulum-v1_1" / "Pendulum-v1.zip")
     assert model.num_timesteps == 60_000
+
+
+def test_latest_checkpoint_is_the_complete_one_the_pointer_names(tmp_path):
+    assert latest_checkpoint(tmp_path) is None
+    model = PCAC("MlpPolicy", "Pendulum-v1", embedding_kwargs=dict(n_probes=4), policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16])))
+    model.learn(400)
+    first = save_checkpoint(tmp_path, model, "Pendulum-v1", wall_s=1.5, cpu_s=1.0)
+    assert latest_checkpoint(tmp_path) == first and first.env_steps == 400
+    model.learn(200, reset_num_timesteps=False)
+    second = save_checkpoint(tmp_path, model, "Pendulum-v1", wall_s=2.5, cpu_s=2.0)
+    # The new one replaces the old one, which is deleted
+    assert latest_checkpoint(tmp_path) == second and not first.folder.exists()
+    assert PCAC.load(second.model_path).num_timesteps == 600
+    # A pointer to a checkpoint whose model is missing (a save cut short) names none
+    second.model_path.unlink()
+    assert latest_checkpoint(tmp_path) is None
 
 
 @pytest.mark.parametrize(
