@@ -130,6 +130,23 @@ def test_several_actors_share_the_critic():
     assert model.actor is model.actors[1]
 
 
+def test_automatic_actor_choice_ignores_fresh_networks():
+    # Half the exploration rollouts are fresh networks: they say nothing of the actor they replaced
+    model = PCAC("MlpPolicy", "Pendulum-v1", n_actors=2, epsilon=0.5, random_policy_prob=0.5, **TINY, seed=0)
+    rollouts = []
+    store = model._store_rollout
+    model._store_rollout = lambda rollout: (rollouts.append(rollout), store(rollout))  # type: ignore[method-assign]
+    model.learn(4000)
+    made_from_actors = [rollout for rollout in rollouts if rollout.actor_index is not None]
+    assert 0 < len(made_from_actors) < len(rollouts) == 20
+    # Each actor's record is the returns of the rollouts made from it, the active actor the best mean
+    for index, returns in enumerate(model._actor_returns):
+        expected = [float(rollout.rewards.sum()) for rollout in made_from_actors if rollout.actor_index == index]
+        np.testing.assert_allclose(list(returns), expected[-model.actor_window :])
+    means = [np.mean(returns) if returns else -np.inf for returns in model._actor_returns]
+    assert model.actor is model.actors[int(np.argmax(means))]
+
+
 @pytest.mark.parametrize("value_input", ["state", "start_state"])
 def test_normalized_targets_follow_stored_returns(value_input):
     model = PCAC("MlpPolicy", "Pendulum-v1", value_input=value_input, normalize_targets=True, **TINY, seed=0)

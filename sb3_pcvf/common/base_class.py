@@ -38,13 +38,13 @@ class Rollout(NamedTuple):
     terminated: bool  # the env reached a true terminal state (no bootstrapping past it)
     episode_end: bool  # the env episode ended (terminal or time limit), not only this policy's turn
     params: np.ndarray  # (P,): the exploration policy
-    actor_index: int  # which actor it was made from
+    actor_index: Optional[int]  # which actor it was made from (None: a freshly initialised network)
 
 
 class _EnvRollout:
     """The exploration policy an env is running and what it has produced so far."""
 
-    def __init__(self, params: np.ndarray, actor_index: int) -> None:
+    def __init__(self, params: np.ndarray, actor_index: Optional[int]) -> None:
         self.params = params
         self.actor_index = actor_index
         self.obs: list[np.ndarray] = []
@@ -76,8 +76,8 @@ class BasePCVF(BaseAlgorithm):
     (:func:`~sb3_pcvf.common.cpu.configure_cpu_for_training`).
 
     With several actors, ``predict`` uses the active actor: by default the one whose last
-    ``actor_window`` exploration rollouts earned the highest mean return; ``select_actor`` pins one and
-    ``evaluate_actors`` evaluates them all.
+    ``actor_window`` exploration rollouts made from it (fresh networks, which carry nothing of it, left
+    out) earned the highest mean return; ``select_actor`` pins one and ``evaluate_actors`` evaluates them all.
 
     :param policy: The policy model (``"MlpPolicy"`` or a class)
     :param env: The environment (``Box`` observations and actions)
@@ -356,8 +356,8 @@ class BasePCVF(BaseAlgorithm):
     def _new_env_rollout(self) -> _EnvRollout:
         actor_index = int(np.random.randint(self.n_actors))
         with th.no_grad():
-            params = self.explorer(self.policy.actors[actor_index].params)
-        return _EnvRollout(params.cpu().numpy(), actor_index)
+            exploration = self.explorer(self.policy.actors[actor_index].params)
+        return _EnvRollout(exploration.params.cpu().numpy(), None if exploration.fresh else actor_index)
 
     def learn(
         self: SelfBasePCVF,
@@ -451,6 +451,8 @@ class BasePCVF(BaseAlgorithm):
                 self.dump_logs()
 
     def _record_actor_return(self, rollout: Rollout) -> None:
+        if rollout.actor_index is None:
+            return
         self._actor_returns[rollout.actor_index].append(float(rollout.rewards.sum()))
         if self.n_actors > 1 and self.pinned_actor is None:
             means = [np.mean(returns) if returns else -np.inf for returns in self._actor_returns]

@@ -1,7 +1,7 @@
 """Exploration in parameter space (thesis 3.3)."""
 
 import math
-from typing import Union
+from typing import NamedTuple, Union
 
 import torch as th
 
@@ -46,6 +46,13 @@ def check_exploration_options(noise_std: NoiseStd, epsilon: float, random_policy
         raise ValueError(f"epsilon + random_policy_prob must be <= 1, got {epsilon} + {random_policy_prob}")
 
 
+class ExplorationPolicy(NamedTuple):
+    """An exploration policy and where it came from."""
+
+    params: th.Tensor  # (P,): its flat parameters, detached
+    fresh: bool  # a freshly initialised network, not made from the actor
+
+
 class ParameterExplorer:
     """
     Makes an exploration policy from an actor's parameter vector theta:
@@ -72,17 +79,17 @@ class ParameterExplorer:
         self.epsilon = epsilon
         self.random_policy_prob = random_policy_prob
 
-    def __call__(self, params: th.Tensor) -> th.Tensor:
+    def __call__(self, params: th.Tensor) -> ExplorationPolicy:
         """
         :param params: The actor's flat parameters ``(P,)``
-        :return: An exploration policy's flat parameters ``(P,)``, detached
+        :return: An exploration policy
         """
         draw = th.rand(()).item()
         if draw < self.random_policy_prob:
-            return self.policy.init_params(1, device=params.device)[0]
+            return ExplorationPolicy(self.policy.init_params(1, device=params.device)[0], fresh=True)
         if draw < self.random_policy_prob + self.epsilon:
-            return params.detach().clone()
-        return params.detach() + self._draw_sigma() * th.randn_like(params)
+            return ExplorationPolicy(params.detach().clone(), fresh=False)
+        return ExplorationPolicy(params.detach() + self._draw_sigma() * th.randn_like(params), fresh=False)
 
     def _draw_sigma(self) -> float:
         """:return: The noise scale of one exploration policy"""
