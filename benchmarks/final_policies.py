@@ -4,7 +4,10 @@ than the runs' own last evaluation (10), to tell a policy that fails from part o
 an unlucky draw of 10. Each seed's model as the zoo saved it at the end of training
 (``<logs>/<env>/<label>/seed<k>/<key>/<env>_1/<env>.zip``) is evaluated deterministically on full-length
 episodes, under the ``VecNormalize`` statistics saved with it, from the same start states for every
-model (one evaluation seed). One row per (env, label, seed, episodes) goes to
+model (one evaluation seed). A model with several actors is evaluated with the actor that scored best on
+``SELECTION_EPISODES`` other episodes (evaluation seed + 1), so that no actor is chosen on the episodes
+that score it (the runs' own evaluations take the best actor on the same episodes, as thesis 5.3 does,
+which favours the luckiest draw). One row per (env, label, seed, episodes) goes to
 ``benchmarks/results/final_policies.csv``: ``env, algo, seed, env_steps, episodes, eval_seed, eval_mean,
 eval_std, eval_p10, eval_min, date`` (``eval_p10``: the 10th percentile of the episode returns).
 On Pendulum-v1 each episode also gets a row in ``benchmarks/results/final_policy_episodes.csv``: ``env, algo,
@@ -27,6 +30,7 @@ from benchmarks.results_csv import append_rows, finished_keys
 from benchmarks.run import LOGS, RESULTS, read_csv
 from benchmarks.suites import PENDULUM, find_spec
 
+SELECTION_EPISODES = 10
 COLUMNS = ["env", "algo", "seed", "env_steps", "episodes", "eval_seed", "eval_mean", "eval_std", "eval_p10", "eval_min", "date"]
 EPISODE_COLUMNS = ["env", "algo", "seed", "episodes", "eval_seed", "episode", "episode_return", "start_angle",
                    "start_velocity", "max_abs_angle"]  # fmt: skip
@@ -88,7 +92,8 @@ def evaluate_saved(
     :param env: Its environment id
     :param episodes: Deterministic evaluation episodes
     :param eval_seed: Seed of the evaluation env (the same start states for every model)
-    :return: The episode returns and, on Pendulum-v1, each episode's angles (:class:`PendulumAngles`; else none)
+    :return: The episode returns and, on Pendulum-v1, each episode's angles (:class:`PendulumAngles`; else none);
+        of a model with several actors, those of the one chosen on ``SELECTION_EPISODES`` other episodes
     """
     import torch as th
     from rl_zoo3.utils import ALGOS
@@ -102,6 +107,11 @@ def evaluate_saved(
     angles = env == PENDULUM
     eval_env = saved_eval_env(model_path, env, eval_seed, wrapper_class=PendulumAngles if angles else None)
     model = ALGOS[key].load(model_path, env=eval_env)
+    if getattr(model, "n_actors", 1) > 1:
+        selection_env = saved_eval_env(model_path, env, eval_seed + 1)
+        selection_env.seed(eval_seed + 1)
+        results = model.evaluate_actors(selection_env, SELECTION_EPISODES, select_best=True)
+        print(f"{model_path}: actor {model.pinned_actor} of {[round(mean, 1) for mean, _ in results]}", flush=True)
     # Loading seeds the env with the model's training seed (SB3's set_random_seed): seed it again
     eval_env.seed(eval_seed)
     returns, _ = evaluate_policy(model, eval_env, n_eval_episodes=episodes, deterministic=True, return_episode_rewards=True)

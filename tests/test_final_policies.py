@@ -13,6 +13,7 @@ pytest.importorskip("rl_zoo3", reason="the zoo extra is not installed: pip insta
 pytest.importorskip("rliable", reason="the bench extra is not installed: pip install -e .[bench]")
 
 from stable_baselines3.common.env_util import make_vec_env  # noqa: E402
+from stable_baselines3.common.evaluation import evaluate_policy  # noqa: E402
 from stable_baselines3.common.vec_env import VecNormalize  # noqa: E402
 
 from benchmarks import report  # noqa: E402
@@ -20,12 +21,14 @@ from benchmarks.evaluation import saved_eval_env  # noqa: E402
 from benchmarks.final_policies import (  # noqa: E402
     COLUMNS,
     EPISODE_COLUMNS,
+    SELECTION_EPISODES,
     PendulumAngles,
     evaluate_saved,
     final_policy_rows,
     saved_model_path,
 )
 from benchmarks.run import read_csv  # noqa: E402
+from sb3_pcvf import PCAC  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 TINY = ["policy_kwargs:dict(net_arch=dict(pi=[8],vf=[16]))", "embedding_kwargs:dict(n_probes=4)", "critic_steps:1", "actor_steps:1"]
@@ -64,6 +67,32 @@ def test_saved_policy_is_evaluated_under_its_statistics_from_fixed_start_states(
     assert other[0]["start_angle"] != starts[0]["start_angle"]
     # Without saved statistics the env is the plain one
     assert not isinstance(saved_eval_env(finished_run / "elsewhere" / "Pendulum-v1.zip", "Pendulum-v1", seed=3), VecNormalize)
+
+
+def pinned(model_path: Path, index: int) -> PCAC:
+    model = PCAC.load(model_path)
+    model.select_actor(index)
+    return model
+
+
+def seeded_env(seed: int):
+    env = make_vec_env("Pendulum-v1", seed=seed)
+    env.seed(seed)
+    return env
+
+
+def test_several_actors_are_evaluated_with_the_one_chosen_on_other_episodes(tmp_path):
+    policy_kwargs = dict(net_arch=dict(pi=[8], vf=[16]))
+    model = PCAC("MlpPolicy", "Pendulum-v1", n_actors=3, embedding_kwargs=dict(n_probes=4), policy_kwargs=policy_kwargs, seed=0)
+    model.learn(400)
+    model_path = tmp_path / "Pendulum-v1.zip"
+    model.save(model_path)
+    returns, _ = evaluate_saved(model_path, "pcac", "Pendulum-v1", episodes=3, eval_seed=5)
+    # The actor is the best on the episodes of the next evaluation seed; it is scored on the evaluation seed's
+    selection = [evaluate_policy(pinned(model_path, k), seeded_env(6), n_eval_episodes=SELECTION_EPISODES)[0] for k in range(3)]
+    chosen = int(np.argmax(selection))
+    expected, _ = evaluate_policy(pinned(model_path, chosen), seeded_env(5), n_eval_episodes=3, return_episode_rewards=True)
+    np.testing.assert_allclose(returns, expected)
 
 
 def test_rows_are_written_once_per_seed_and_episode_count(finished_run):
