@@ -418,7 +418,9 @@ def final_policies(path: Path, summary: pd.DataFrame) -> str:
         f"{commands} (evaluation seed {', '.join(str(value) for value in sorted(set(rows.eval_seed)))}): each "
         "seed's model as saved at the end of training, evaluated deterministically again on more episodes, from the "
         f"same start states for every model; beside it the runs' own final evaluation ({own_episodes} episodes) of "
-        "the same seeds. Mean +/- std over seeds of each seed's mean.\n\n" + "\n".join(lines)
+        "the same seeds. A model with several actors is scored with the actor that did best on 10 other episodes "
+        "(evaluation seed + 1), not the best on the scored ones as in its own evaluation. Mean +/- std over seeds of "
+        "each seed's mean.\n\n" + "\n".join(lines)
     )
 
 
