@@ -93,7 +93,7 @@ class BenchmarkExperimentManager(PCVFExperimentManager):
 
 
 def main() -> None:
-    """Parse ``--curve`` and ``--max-wall``, hand every other flag to the zoo's train script."""
+    """Parse ``--curve``, ``--max-wall`` and the checkpoint flags, hand every other flag to the zoo's train script."""
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--curve", type=Path, required=True, help="learning-curve CSV to write")
     parser.add_argument("--max-wall", type=float, default=None, help="training-time limit in seconds")
