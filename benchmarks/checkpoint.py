@@ -33,6 +33,8 @@ POINTER = "checkpoint.json"
 MODEL = "model.zip"
 REPLAY_BUFFER = "replay_buffer.pkl"
 RANDOM_STATE = "random_state.pkl"
+# Least training seconds between two checkpoints of a run, unless told otherwise
+CHECKPOINT_INTERVAL_S = 600.0
 
 
 @dataclass(frozen=True)

@@ -15,7 +15,7 @@ from stable_baselines3.common.env_util import make_vec_env
 from stable_baselines3.common.evaluation import evaluate_policy
 from stable_baselines3.common.vec_env import VecEnv, VecNormalize, sync_envs_normalization
 
-from benchmarks.checkpoint import Checkpoint, save_checkpoint
+from benchmarks.checkpoint import CHECKPOINT_INTERVAL_S, Checkpoint, save_checkpoint
 
 CURVE_COLUMNS = ["env_steps", "wall_s", "eval_mean", "eval_std", "eval_episodes", "actors_mean", "cpu_s"]
 
@@ -61,7 +61,7 @@ class TimedEvalCallback(BaseCallback):
         max_wall_s: Optional[float] = None,
         verbose: int = 0,
         checkpoints: Optional[Path] = None,
-        checkpoint_interval_s: float = 600.0,
+        checkpoint_interval_s: float = CHECKPOINT_INTERVAL_S,
         env_id: str = "",
         resume_from: Optional[Checkpoint] = None,
     ) -> None:

@@ -38,7 +38,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Optional
 
-from benchmarks.checkpoint import latest_checkpoint
+from benchmarks.checkpoint import CHECKPOINT_INTERVAL_S, latest_checkpoint
 from benchmarks.suites import SUITES, Spec
 
 REPO = Path(__file__).resolve().parents[1]
@@ -46,7 +46,6 @@ RESULTS = REPO / "benchmarks" / "results"
 LOGS = REPO / "logs" / "benchmarks"
 SUMMARY_COLUMNS = ["env", "algo", "seed", "env_steps", "wall_s", "eval_mean", "eval_std", "eval_episodes", "date"]
 MAX_WORKERS = 2
-CHECKPOINT_INTERVAL_S = 600.0
 
 
 @dataclass(frozen=True)

@@ -25,7 +25,7 @@ import rl_zoo3.train as zoo_train
 from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.vec_env import VecEnv
 
-from benchmarks.checkpoint import Checkpoint, latest_checkpoint
+from benchmarks.checkpoint import CHECKPOINT_INTERVAL_S, Checkpoint, latest_checkpoint
 from benchmarks.evaluation import TimedEvalCallback
 from sb3_pcvf.exp_manager import PCVFExperimentManager
 from sb3_pcvf.zoo import override, register
@@ -50,7 +50,7 @@ class BenchmarkExperimentManager(PCVFExperimentManager):
         curve_path: Path,
         max_wall_s: Optional[float] = None,
         checkpoints: Optional[Path] = None,
-        checkpoint_interval_s: float = 600.0,
+        checkpoint_interval_s: float = CHECKPOINT_INTERVAL_S,
         resume_from: Optional[Checkpoint] = None,
         **kwargs: Any,
     ) -> None:
@@ -98,7 +98,7 @@ def main() -> None:
     parser.add_argument("--curve", type=Path, required=True, help="learning-curve CSV to write")
     parser.add_argument("--max-wall", type=float, default=None, help="training-time limit in seconds")
     parser.add_argument("--checkpoints", type=Path, default=None, help="checkpoint folder (resumed if it holds one)")
-    parser.add_argument("--checkpoint-interval", type=float, default=600.0, help="least training seconds between checkpoints")
+    parser.add_argument("--checkpoint-interval", type=float, default=CHECKPOINT_INTERVAL_S, help="least training seconds between checkpoints")
     args, zoo_args = parser.parse_known_args()
     if args.checkpoint_interval < 0:
         parser.error(f"--checkpoint-interval must be >= 0, got {args.checkpoint_interval}")
