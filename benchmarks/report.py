@@ -3,8 +3,9 @@ Write ``benchmarks/RESULTS.md`` from the committed CSVs of :mod:`benchmarks.run`
 (final evaluation, mean +/- std over seeds, IQM with a 95% stratified-bootstrap interval by
 ``rliable``, env steps, training time), the thesis's and rl-zoo3's published figures beside ours,
 learning curves (mean +/- std over seeds) against env steps and against wall-clock as PNG, and the
-ablations. ``benchmarks/RESULTS_embeddings.md``, when it exists, is appended as it is. The Pendulum-v1
-table and plot also replace the README's headline block (between ``HEADLINE_MARKERS``)::
+ablations. ``benchmarks/RESULTS_embeddings.md``, when it exists, is appended as it is. Each environment's
+table and plot (and the HalfCheetah wall-clock ratio) also replace the README's headline block (between
+``HEADLINE_MARKERS``)::
 
     python -m benchmarks.report [--results benchmarks/results] [--output benchmarks/RESULTS.md] [--readme README.md]
 """
@@ -479,7 +480,7 @@ def report(results: Path, output: Path, embeddings: Path, readme: Optional[Path]
     :param results: Results folder
     :param output: The markdown file to write
     :param embeddings: Markdown appended as it is, when it exists
-    :param readme: README whose headline block gets the Pendulum-v1 table and plot (None: leave it)
+    :param readme: README whose headline block gets each environment's table and plot (None: leave it)
     :return: The markdown written
     """
     summary = load_summary(results)
@@ -503,22 +504,26 @@ def report(results: Path, output: Path, embeddings: Path, readme: Optional[Path]
         "episodes of one trained agent, ours the spread over seeds of each seed's mean.",
     ]
     envs = sorted(set(summary.env), key=lambda env: (env != PENDULUM, env))
+    headline = []
     for env in envs:
         algos = [algo for algo in in_suite_order(env, set(summary[summary.env == env].algo)) if suite_of(env, algo) not in ABLATIONS]
         if algos:
             table_text = table(results, summary, env, algos)
             parts += [f"## {env}", section(results, summary, env, algos, env, output, table_text)]
-            if env == PENDULUM and readme is not None:
-                plot_path = results / "plots" / f"{env}_env_steps.png"
-                update_headline(
-                    readme,
-                    f"{env}, written by `python -m benchmarks.report` on {datetime.date.today().isoformat()} from the runs in "
-                    f"`benchmarks/RESULTS.md` (commands, seeds, budgets and dates there):\n\n"
-                    f"{table_text}\n\n![{env} against env steps]({os.path.relpath(plot_path, readme.parent)})",
-                )
             ratio = wall_ratio(summary, env)
             if ratio:
                 parts.append(ratio)
+            if readme is not None:
+                plot_path = results / "plots" / f"{env}_env_steps.png"
+                headline += [
+                    f"{env}, written by `python -m benchmarks.report` on {datetime.date.today().isoformat()} from the runs in "
+                    f"`benchmarks/RESULTS.md` (commands, seeds, budgets and dates there):",
+                    table_text,
+                    *([ratio] if ratio else []),
+                    f"![{env} against env steps]({os.path.relpath(plot_path, readme.parent)})",
+                ]
+    if readme is not None:
+        update_headline(readme, "\n\n".join(headline))
     for suite in ABLATIONS:
         env = SUITES[suite][0].env
         labels = [spec.name for spec in SUITES[suite] if spec.name in set(summary[summary.env == env].algo)]

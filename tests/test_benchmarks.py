@@ -343,6 +343,7 @@ def test_report_replaces_only_the_readme_headline_block(tmp_path):
     results = tmp_path / "results"
     for seed in range(2):
         append_summary(results / "summary.csv", write_fake_run(results, "Pendulum-v1", "td3", seed, list(range(0, 20_001, 1000)), -150.0 - seed))
+        append_summary(results / "summary.csv", write_fake_run(results, "HalfCheetah-v5", "cmp_ss_pcac", seed, [0, 150_000], 1000.0))
     start, end = report.HEADLINE_MARKERS
     readme = tmp_path / "README.md"
     readme.write_text(f"# Title\n\nintro\n\n{start}\nold table\n{end}\n\n## After\n")
@@ -351,6 +352,8 @@ def test_report_replaces_only_the_readme_headline_block(tmp_path):
     assert text.startswith("# Title\n\nintro\n\n") and text.endswith(f"{end}\n\n## After\n")
     assert "old table" not in text and "| `td3` | 0,1 |" in text and "-150.5 +/- 0.5" in text
     assert "](results/plots/Pendulum-v1_env_steps.png)" in text
+    assert "](results/plots/HalfCheetah-v5_env_steps.png)" in text and "| `cmp_ss_pcac` | 0,1 |" in text
+    assert text.index("Pendulum-v1, written") < text.index("HalfCheetah-v5, written") < text.index(end)
     readme.write_text("no markers\n")
     with pytest.raises(ValueError, match="headline markers"):
         report.report(results, tmp_path / "RESULTS.md", tmp_path / "none.md", readme)
