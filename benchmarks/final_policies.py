@@ -12,7 +12,10 @@ which favours the luckiest draw). One row per (env, label, seed, episodes) goes 
 eval_std, eval_p10, eval_min, date`` (``eval_p10``: the 10th percentile of the episode returns).
 On Pendulum-v1 each episode also gets a row in ``benchmarks/results/final_policy_episodes.csv``: ``env, algo,
 seed, episodes, eval_seed, episode, episode_return, start_angle, start_velocity, max_abs_angle`` (angles from
-upright, in radians; :class:`PendulumAngles`), to see from which start states a policy loses its return.
+upright, in radians; :class:`PendulumAngles`), to see from which start states a policy loses its return; on
+HalfCheetah-v5 in ``benchmarks/results/final_policy_flips.csv``: ``env, algo, seed, episodes, eval_seed, episode,
+episode_return, max_abs_torso_angle, flip_step`` (:class:`HalfCheetahFlips`), to see how much of it a policy
+loses by turning over.
 Finished rows are skipped, so the script resumes::
 
     python -m benchmarks.final_policies --algos cmp_ss_pcac-lin_lr_both-2M cmp_ss_pcac-norm_obs-lin_lr-2M
@@ -28,12 +31,13 @@ import numpy as np
 
 from benchmarks.results_csv import append_rows, finished_keys
 from benchmarks.run import LOGS, RESULTS, read_csv
-from benchmarks.suites import PENDULUM, find_spec
+from benchmarks.suites import HALFCHEETAH, PENDULUM, find_spec
 
 SELECTION_EPISODES = 10
 COLUMNS = ["env", "algo", "seed", "env_steps", "episodes", "eval_seed", "eval_mean", "eval_std", "eval_p10", "eval_min", "date"]
 EPISODE_COLUMNS = ["env", "algo", "seed", "episodes", "eval_seed", "episode", "episode_return", "start_angle",
                    "start_velocity", "max_abs_angle"]  # fmt: skip
+FLIP_COLUMNS = ["env", "algo", "seed", "episodes", "eval_seed", "episode", "episode_return", "max_abs_torso_angle", "flip_step"]
 EVAL_SEED = 1_000
 
 
@@ -71,6 +75,43 @@ class PendulumAngles(gym.Wrapper):
         return observation, reward, terminated, truncated, info
 
 
+class HalfCheetahFlips(gym.Wrapper):
+    """
+    Record, for every HalfCheetah episode, the largest absolute torso pitch (observation[1], radians from level)
+    and the first step at which it passed pi/2 (-1: never). A cheetah past pi/2 has turned over: HalfCheetah does
+    not end the episode, and the policy rarely rights it, so the rest of the episode earns little or nothing.
+
+    :param env: A HalfCheetah env
+    """
+
+    def __init__(self, env: gym.Env) -> None:
+        super().__init__(env)
+        self.episodes: list[dict[str, float]] = []
+        self._steps = 0
+
+    def reset(self, **kwargs: Any) -> tuple[np.ndarray, dict[str, Any]]:
+        observation, info = self.env.reset(**kwargs)
+        self._steps = 0
+        self.episodes.append(dict(max_abs_torso_angle=abs(float(observation[1])), flip_step=-1))
+        return observation, info
+
+    def step(self, action: np.ndarray) -> tuple[np.ndarray, SupportsFloat, bool, bool, dict[str, Any]]:
+        observation, reward, terminated, truncated, info = self.env.step(action)
+        self._steps += 1
+        episode, pitch = self.episodes[-1], abs(float(observation[1]))
+        episode["max_abs_torso_angle"] = max(episode["max_abs_torso_angle"], pitch)
+        if pitch > np.pi / 2 and episode["flip_step"] < 0:
+            episode["flip_step"] = self._steps
+        return observation, reward, terminated, truncated, info
+
+
+# Per environment: the wrapper that records each evaluation episode, the CSV its rows go to and its columns
+EPISODE_RECORDS: dict[str, tuple[type[gym.Wrapper], str, list[str]]] = {
+    PENDULUM: (PendulumAngles, "final_policy_episodes.csv", EPISODE_COLUMNS),
+    HALFCHEETAH: (HalfCheetahFlips, "final_policy_flips.csv", FLIP_COLUMNS),
+}
+
+
 def saved_model_path(logs: Path, env: str, label: str, key: str, seed: int) -> Path:
     """
     :param logs: The zoo's log folder of :mod:`benchmarks.run`
@@ -92,8 +133,8 @@ def evaluate_saved(
     :param env: Its environment id
     :param episodes: Deterministic evaluation episodes
     :param eval_seed: Seed of the evaluation env (the same start states for every model)
-    :return: The episode returns and, on Pendulum-v1, each episode's angles (:class:`PendulumAngles`; else none);
-        of a model with several actors, those of the one chosen on ``SELECTION_EPISODES`` other episodes
+    :return: The episode returns and each episode's record (``EPISODE_RECORDS``; none on other envs); of a model
+        with several actors, those of the one chosen on ``SELECTION_EPISODES`` other episodes
     """
     import torch as th
     from rl_zoo3.utils import ALGOS
@@ -104,8 +145,8 @@ def evaluate_saved(
 
     th.set_num_threads(1)
     register()
-    angles = env == PENDULUM
-    eval_env = saved_eval_env(model_path, env, eval_seed, wrapper_class=PendulumAngles if angles else None)
+    recorded = env in EPISODE_RECORDS
+    eval_env = saved_eval_env(model_path, env, eval_seed, wrapper_class=EPISODE_RECORDS[env][0] if recorded else None)
     model = ALGOS[key].load(model_path, env=eval_env)
     if getattr(model, "n_actors", 1) > 1:
         selection_env = saved_eval_env(model_path, env, eval_seed + 1)
@@ -116,8 +157,8 @@ def evaluate_saved(
     eval_env.seed(eval_seed)
     returns, _ = evaluate_policy(model, eval_env, n_eval_episodes=episodes, deterministic=True, return_episode_rewards=True)
     # One env: episodes end in the order they start; the reset after the last one starts an episode not run
-    starts = eval_env.get_attr("episodes")[0][:episodes] if angles else []
-    return np.asarray(returns, dtype=float), starts
+    records = eval_env.get_attr("episodes")[0][:episodes] if recorded else []
+    return np.asarray(returns, dtype=float), records
 
 
 def evaluation_key(row: dict[str, str]) -> tuple[str, str, int, int]:
@@ -132,8 +173,8 @@ def final_policy_rows(
     env: str, labels: list[str], episodes: int, eval_seed: int, results: Path, logs: Path
 ) -> list[dict[str, Any]]:
     """
-    Evaluate the saved final model of every finished seed of ``labels`` not yet in ``final_policies.csv`` (on
-    Pendulum-v1: or not yet in ``final_policy_episodes.csv``).
+    Evaluate the saved final model of every finished seed of ``labels`` not yet in ``final_policies.csv`` (on an
+    env of ``EPISODE_RECORDS``: or not yet in its episodes CSV).
 
     :param env: Environment id
     :param labels: Run labels (``benchmarks.suites``)
@@ -143,8 +184,11 @@ def final_policy_rows(
     :param logs: The zoo's log folder of :mod:`benchmarks.run`
     :return: The rows of the models evaluated (appended to ``final_policies.csv`` one by one, unless it had them)
     """
-    path, episodes_path = results / "final_policies.csv", results / "final_policy_episodes.csv"
-    done, done_episodes = finished_keys(path, evaluation_key), finished_keys(episodes_path, evaluation_key)
+    path = results / "final_policies.csv"
+    recorder = EPISODE_RECORDS.get(env)
+    episodes_path, episode_columns = (results / recorder[1], recorder[2]) if recorder else (None, [])
+    done = finished_keys(path, evaluation_key)
+    done_episodes = finished_keys(episodes_path, evaluation_key) if episodes_path else set()
     finished = [row for row in read_csv(results / "summary.csv") if row["env"] == env]
     rows = []
     for label in labels:
@@ -155,13 +199,13 @@ def final_policy_rows(
         latest = {int(row["seed"]): row for row in finished if row["algo"] == label}
         for seed, summary_row in latest.items():
             run_key = (env, label, seed, episodes)
-            if run_key in done and (env != PENDULUM or run_key in done_episodes):
+            if run_key in done and (episodes_path is None or run_key in done_episodes):
                 continue
             model_path = saved_model_path(logs, env, label, spec.key, seed)
             if not model_path.exists():
                 print(f"{label} seed {seed}: no saved model at {model_path}, skipped", flush=True)
                 continue
-            returns, starts = evaluate_saved(model_path, spec.key, env, episodes, eval_seed)
+            returns, records = evaluate_saved(model_path, spec.key, env, episodes, eval_seed)
             row = dict(
                 env=env, algo=label, seed=seed, env_steps=summary_row["env_steps"], episodes=episodes, eval_seed=eval_seed,
                 eval_mean=round(float(returns.mean()), 2), eval_std=round(float(returns.std()), 2),
@@ -170,13 +214,13 @@ def final_policy_rows(
             )  # fmt: skip
             if run_key not in done:
                 append_rows(path, COLUMNS, [row])
-            if starts:
+            if episodes_path is not None:
                 episode_rows = [
                     dict(env=env, algo=label, seed=seed, episodes=episodes, eval_seed=eval_seed, episode=index,
-                         episode_return=round(float(value), 2), **{name: round(angle, 4) for name, angle in start.items()})
-                    for index, (value, start) in enumerate(zip(returns, starts))
+                         episode_return=round(float(value), 2), **{name: round(item, 4) for name, item in episode.items()})
+                    for index, (value, episode) in enumerate(zip(returns, records))
                 ]  # fmt: skip
-                append_rows(episodes_path, EPISODE_COLUMNS, episode_rows)
+                append_rows(episodes_path, episode_columns, episode_rows)
             print(row, flush=True)
             rows.append(row)
     return rows

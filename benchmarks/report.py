@@ -399,20 +399,21 @@ def final_policies(path: Path, summary: pd.DataFrame) -> str:
     :return: Per run label and episode count, the final policies' returns over seeds, with the command
     """
     rows = pd.read_csv(path)
-    header = ["variant", "seeds", "episodes per seed", "final eval (own)", "final policy re-evaluated",
+    header = ["env", "variant", "seeds", "episodes per seed", "final eval (own)", "final policy re-evaluated",
               "per seed", "10th percentile (mean over seeds)", "date"]  # fmt: skip
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     for (env, algo, episodes), group in rows.groupby(["env", "algo", "episodes"], sort=False):
         group = group.sort_values("seed")
         own = summary[(summary.env == env) & (summary.algo == algo) & summary.seed.isin(group.seed)]
         lines.append(
-            f"| `{algo}` | {seed_list(list(group.seed))} | {episodes} | {mean_std_text(own.eval_mean)} | "
+            f"| {env} | `{algo}` | {seed_list(list(group.seed))} | {episodes} | {mean_std_text(own.eval_mean)} | "
             f"**{mean_std_text(group.eval_mean)}** | "
             f"{', '.join(f'{value:.1f}' for value in group.eval_mean)} | {group.eval_p10.mean():.1f} | {group.date.max()} |"
         )
     commands = ", ".join(
-        f"`python -m benchmarks.final_policies --algos {' '.join(dict.fromkeys(group.algo))} --episodes {episodes}`"
-        for episodes, group in rows.groupby("episodes")
+        f"`python -m benchmarks.final_policies --algos {' '.join(dict.fromkeys(group.algo))}"
+        f"{'' if env == PENDULUM else f' --env {env}'} --episodes {episodes}`"
+        for (env, episodes), group in rows.groupby(["env", "episodes"], sort=False)
     )
     own_episodes = "/".join(str(value) for value in sorted(set(summary[summary.algo.isin(rows.algo)].eval_episodes)))
     return (
@@ -456,6 +457,32 @@ def final_policy_angles(path: Path) -> str:
         "above the horizontal in which the pendulum went below it (let fall and swung up again rather than held; with "
         "Pendulum-v1's torque limit of 2 a pendulum at rest can be held only within about 0.41 rad of upright).\n\n"
         + "\n".join(lines)
+    )
+
+
+def final_policy_flips(path: Path) -> str:
+    """
+    :param path: ``final_policy_flips.csv`` of :mod:`benchmarks.final_policies` (HalfCheetah-v5)
+    :return: Per run label and seed, how often the final policy turned the cheetah over and what that cost
+    """
+    episodes = pd.read_csv(path)
+    header = ["variant", "seed", "episodes", "mean return", "turned over", "mean return, turned over",
+              "mean return, not turned over", "median step of turning over"]  # fmt: skip
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for (algo, seed, count), group in episodes.groupby(["algo", "seed", "episodes"], sort=False):
+        over = group[group.flip_step >= 0]
+        upright = group[group.flip_step < 0]
+        lines.append(
+            f"| `{algo}` | {seed} | {count} | {group.episode_return.mean():.1f} | {len(over)} | "
+            f"{f'{over.episode_return.mean():.1f}' if len(over) else '-'} | "
+            f"{f'{upright.episode_return.mean():.1f}' if len(upright) else '-'} | "
+            f"{f'{over.flip_step.median():.0f}' if len(over) else '-'} |"
+        )
+    return (
+        "The HalfCheetah-v5 evaluations, episode by episode (`benchmarks/results/final_policy_flips.csv`): in how many "
+        "episodes the cheetah turned over (torso pitch past pi/2; the episode goes on, and a cheetah on its back "
+        "earns little or runs backwards), the mean return of those and of the others, and the median step at which "
+        "it turned (training rollouts are 300 steps, evaluation episodes 1000).\n\n" + "\n".join(lines)
     )
 
 
@@ -537,6 +564,8 @@ def report(results: Path, output: Path, embeddings: Path, readme: Optional[Path]
         parts += ["## Final policies on more evaluation episodes", final_policies(results / "final_policies.csv", summary)]
         if (results / "final_policy_episodes.csv").exists():
             parts.append(final_policy_angles(results / "final_policy_episodes.csv"))
+        if (results / "final_policy_flips.csv").exists():
+            parts.append(final_policy_flips(results / "final_policy_flips.csv"))
     if embeddings.exists():
         parts.append(embeddings.read_text().strip())
     text = "\n\n".join(parts) + "\n"

@@ -22,6 +22,7 @@ from benchmarks.final_policies import (  # noqa: E402
     COLUMNS,
     EPISODE_COLUMNS,
     SELECTION_EPISODES,
+    HalfCheetahFlips,
     PendulumAngles,
     evaluate_saved,
     final_policy_rows,
@@ -133,13 +134,18 @@ def test_report_table_sets_the_runs_own_final_evaluation_beside_the_re_evaluatio
              eval_mean=[-160.0, -300.0], eval_std=50.0, eval_p10=[-200.0, -700.0], eval_min=-900.0, date="2026-12-16")
     ).to_csv(path, index=False)  # fmt: skip
     text = report.final_policies(path, summary)
-    assert "--algos pcac --episodes 100" in text and "evaluation seed 1000" in text
-    line = next(line for line in text.splitlines() if line.startswith("| `pcac`"))
-    assert line == "| `pcac` | 0,1 | 100 | -200.0 +/- 50.0 | **-230.0 +/- 70.0** | -160.0, -300.0 | -450.0 | 2026-12-16 |"
+    assert "`python -m benchmarks.final_policies --algos pcac --episodes 100`" in text and "evaluation seed 1000" in text
+    line = next(line for line in text.splitlines() if line.startswith("| Pendulum-v1 | `pcac`"))
+    assert line == "| Pendulum-v1 | `pcac` | 0,1 | 100 | -200.0 +/- 50.0 | **-230.0 +/- 70.0** | -160.0, -300.0 | -450.0 | 2026-12-16 |"
     # One seed: no spread to show
     pd.read_csv(path).assign(algo="td3").head(1).to_csv(path, index=False)
-    line = next(line for line in report.final_policies(path, summary.assign(algo="td3")).splitlines() if line.startswith("| `td3`"))
-    assert line == "| `td3` | 0 | 100 | -150.0 (1 seed) | **-160.0 (1 seed)** | -160.0 | -200.0 | 2026-12-16 |"
+    line = next(line for line in report.final_policies(path, summary.assign(algo="td3")).splitlines() if "| `td3`" in line)
+    assert line == "| Pendulum-v1 | `td3` | 0 | 100 | -150.0 (1 seed) | **-160.0 (1 seed)** | -160.0 | -200.0 | 2026-12-16 |"
+    # A label on another env is its own row, and its command names the env
+    pd.read_csv(path).assign(env="HalfCheetah-v5", algo="cmp_ss_pcac", eval_mean=2000.0).to_csv(path, index=False)
+    text = report.final_policies(path, summary.assign(env="HalfCheetah-v5", algo="cmp_ss_pcac", eval_mean=1000.0))
+    assert "`python -m benchmarks.final_policies --algos cmp_ss_pcac --env HalfCheetah-v5 --episodes 100`" in text
+    assert "| HalfCheetah-v5 | `cmp_ss_pcac` | 0 | 100 | 1000.0 (1 seed) | **2000.0 (1 seed)** |" in text
 
 
 def test_pendulum_angles_record_the_start_state_and_a_fall():
@@ -158,6 +164,53 @@ def test_pendulum_angles_record_the_start_state_and_a_fall():
     assert episode["max_abs_angle"] > np.pi / 2
     env.reset(seed=0)
     assert len(env.episodes) == seed + 2
+
+
+def test_halfcheetah_flips_record_when_the_cheetah_turns_over():
+    env = HalfCheetahFlips(gym.make("HalfCheetah-v5"))
+    env.reset(seed=0)
+    episode = env.episodes[-1]
+    assert episode["flip_step"] == -1 and episode["max_abs_torso_angle"] < 0.2
+    for _ in range(3):
+        env.step(np.zeros(6, dtype=np.float32))
+    assert episode["flip_step"] == -1
+    # Pitch the torso past pi/2 (qpos[2] is the root's rotation about y, observation[1])
+    simulation = env.unwrapped
+    qpos, qvel = simulation.data.qpos.copy(), simulation.data.qvel.copy()
+    qpos[2] = 2.5
+    simulation.set_state(qpos, qvel)
+    observation, *_ = env.step(np.zeros(6, dtype=np.float32))
+    assert episode["flip_step"] == 4 and episode["max_abs_torso_angle"] == pytest.approx(abs(observation[1]))
+    assert episode["max_abs_torso_angle"] > np.pi / 2
+    env.step(np.zeros(6, dtype=np.float32))
+    assert episode["flip_step"] == 4
+    env.reset(seed=1)
+    assert len(env.episodes) == 2 and env.episodes[-1]["flip_step"] == -1
+
+
+def test_halfcheetah_episodes_are_recorded_by_the_re_evaluation(tmp_path):
+    model = PCAC("MlpPolicy", "HalfCheetah-v5", embedding_kwargs=dict(n_probes=4), policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16])), seed=0)
+    model.learn(300)
+    model.save(tmp_path / "HalfCheetah-v5.zip")
+    returns, records = evaluate_saved(tmp_path / "HalfCheetah-v5.zip", "pcac", "HalfCheetah-v5", episodes=2, eval_seed=5)
+    assert returns.shape == (2,) and len(records) == 2
+    for record in records:
+        assert set(record) == {"max_abs_torso_angle", "flip_step"}
+        assert (record["flip_step"] >= 0) == (record["max_abs_torso_angle"] > np.pi / 2)
+
+
+def test_report_counts_the_episodes_turned_over(tmp_path):
+    path = tmp_path / "final_policy_flips.csv"
+    pd.DataFrame(
+        dict(env="HalfCheetah-v5", algo="cmp_ss_pcac", seed=[0, 0, 0, 1], episodes=[3, 3, 3, 1], eval_seed=1000,
+             episode=[0, 1, 2, 0], episode_return=[3000.0, -500.0, 500.0, 1200.0],
+             max_abs_torso_angle=[0.5, 3.5, 3.4, 1.2], flip_step=[-1, 100, 600, -1])
+    ).to_csv(path, index=False)  # fmt: skip
+    lines = [line for line in report.final_policy_flips(path).splitlines() if line.startswith("| `cmp_ss_pcac`")]
+    assert lines == [
+        "| `cmp_ss_pcac` | 0 | 3 | 1000.0 | 2 | 0.0 | 3000.0 | 350 |",
+        "| `cmp_ss_pcac` | 1 | 1 | 1200.0 | 0 | - | 1200.0 | - |",
+    ]
 
 
 def test_report_breaks_the_returns_down_by_start_angle(tmp_path):
