@@ -316,14 +316,15 @@ def wall_ratio(summary: pd.DataFrame, env: str) -> Optional[str]:
     :return: The best PCVF run label's mean return over TD3's (both in the ``halfcheetah`` set), if both ran
     """
     rows = summary[summary.env == env]
-    means = rows.groupby("algo").eval_mean.mean()
+    means, seeds = rows.groupby("algo").eval_mean.mean(), rows.groupby("algo").seed.nunique()
     pcvf = [spec.name for spec in SUITES["halfcheetah"] if spec.env == env and not spec.match_wall and spec.name in means]
     if "td3" not in means or not pcvf:
         return None
     best = max(pcvf, key=lambda algo: means[algo])
+    counts = {algo: f"{seeds[algo]} seed{'s' if seeds[algo] > 1 else ''}" for algo in (best, "td3")}
     return (
-        f"At equal training wall-clock, best PCVF run (`{best}`, {means[best]:.1f}) over TD3 ({means['td3']:.1f}): "
-        f"**{means[best] / means['td3']:.2f}**."
+        f"At equal training wall-clock, best PCVF run (`{best}`, {means[best]:.1f}, {counts[best]}) over TD3 "
+        f"({means['td3']:.1f}, {counts['td3']}), mean final evaluations: **{means[best] / means['td3']:.2f}**."
     )
 
 

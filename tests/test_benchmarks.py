@@ -324,7 +324,7 @@ def test_report_from_fake_csvs(tmp_path):
     assert "20k |" in text and "(**shorter run**)" not in text.split("`td3`")[1].split("\n")[0]
     assert "--suite pendulum-pcvf --algos pcac --seeds 0 1 2 3 4 --timesteps 200000" in text
     assert "rl-zoo3 benchmark.md" in text and "thesis" in text
-    assert "**0.50**" in text  # 3000 / 6000 at equal wall-clock
+    assert "(`cmp_pcac`, 3000.0, 3 seeds) over TD3 (6000.0, 3 seeds), mean final evaluations: **0.50**" in text
     assert "-220.0 +/- 0.0" in text  # mean over actors of the 2-actor run
     # Last quarter of td3 seed 0: the evaluations at 15k..20k steps
     td3_curve = report.load_curves(results, "Pendulum-v1", "td3", [0])[0]
