@@ -79,7 +79,7 @@ class HalfCheetahFlips(gym.Wrapper):
     """
     Record, for every HalfCheetah episode, the largest absolute torso pitch (observation[1], radians from level)
     and the first step at which it passed pi/2 (-1: never). A cheetah past pi/2 has turned over: HalfCheetah does
-    not end the episode, and the policy rarely rights it, so the rest of the episode earns little or nothing.
+    not end the episode, and what the rest of it earns depends on whether the policy learnt to run on its back.
 
     :param env: A HalfCheetah env
     """

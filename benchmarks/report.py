@@ -470,7 +470,8 @@ def final_policy_flips(path: Path) -> str:
     header = ["variant", "seed", "episodes", "mean return", "turned over", "mean return, turned over",
               "mean return, not turned over", "median step of turning over"]  # fmt: skip
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    for (algo, seed, count), group in episodes.groupby(["algo", "seed", "episodes"], sort=False):
+    runs = [(algo, *key, group) for algo, runs in episodes.groupby("algo", sort=False) for key, group in runs.groupby(["seed", "episodes"])]
+    for algo, seed, count, group in runs:
         over = group[group.flip_step >= 0]
         upright = group[group.flip_step < 0]
         lines.append(
@@ -481,9 +482,9 @@ def final_policy_flips(path: Path) -> str:
         )
     return (
         "The HalfCheetah-v5 evaluations, episode by episode (`benchmarks/results/final_policy_flips.csv`): in how many "
-        "episodes the cheetah turned over (torso pitch past pi/2; the episode goes on, and a cheetah on its back "
-        "earns little or runs backwards), the mean return of those and of the others, and the median step at which "
-        "it turned (training rollouts are 300 steps, evaluation episodes 1000).\n\n" + "\n".join(lines)
+        "episodes the cheetah turned over (torso pitch past pi/2; the episode goes on, and what it earns on its back "
+        "depends on whether the policy learnt to run that way), the mean return of those and of the others, and the "
+        "median step at which it turned (training rollouts are 300 steps, evaluation episodes 1000).\n\n" + "\n".join(lines)
     )
 
 
