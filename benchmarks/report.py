@@ -293,7 +293,7 @@ def plot(results: Path, summary: pd.DataFrame, env: str, algos: list[str], x: st
             continue
         xs, mean, std = mean_curve(curves, x, "eval_mean")
         ends.append(xs[-1])
-        axis.plot(xs, mean, label=f"{algo} ({len(curves)} seeds)")
+        axis.plot(xs, mean, label=f"{algo} ({len(curves)} seed{'s' if len(curves) > 1 else ''})")
         axis.fill_between(xs, mean - std, mean + std, alpha=0.2)
     # Budgets from 20k to 2M steps: a log axis (the evaluation at step 0 drops out of it)
     if ends and max(ends) > 20 * min(ends):
