@@ -470,7 +470,7 @@ def final_policy_flips(path: Path) -> str:
     header = ["variant", "seed", "episodes", "mean return", "turned over", "mean return, turned over",
               "mean return, not turned over", "median step of turning over"]  # fmt: skip
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    runs = [(algo, *key, group) for algo, runs in episodes.groupby("algo", sort=False) for key, group in runs.groupby(["seed", "episodes"])]
+    runs = [(algo, *key, group) for algo, rows in episodes.groupby("algo", sort=False) for key, group in rows.groupby(["seed", "episodes"])]
     for algo, seed, count, group in runs:
         over = group[group.flip_step >= 0]
         upright = group[group.flip_step < 0]
