@@ -104,6 +104,13 @@ ABLATION_PUBLISHED = {
     "actor's, chosen on the same 10 episodes as the thesis does, so it is biased upward: the 100-episode figures of "
     "its final policies below use the actor the model picks itself, the best mean return of its actors' last "
     "exploration episodes). A variant without a row below was not run.",
+    "ablation-halfcheetah": "Not in the thesis, which notes the weakness of the Start State variants on HalfCheetah "
+    "(chapter 3.2, \"if the HalfCheetah lies on its back\"): Comparing Start State PCAC at the thesis's settings "
+    "(`cmp_ss_pcac`, Table 6, the run of the HalfCheetah-v5 table) against training rollouts of the full 1000 steps "
+    "instead of 300 with undiscounted start-state returns, so that the compared return is the evaluated one, and "
+    "critic and actor steps per rollout scaled by 1000 / 300 to keep the updates per env step "
+    "(`episodes1000-gamma1`), and against observations standardised by VecNormalize for policy and critic "
+    "(`norm_obs`). A variant without a row below was not run.",
     "ablation-embeddings": "Thesis 4.3, Figure 8 (Pendulum-v0, 10 runs of 10M steps each): State PCAC with the flat "
     "parameter vector (`flat`), the neuron embedding (`neuron`, 512 dimensions) and fingerprinting (`fingerprint`, 512 "
     "learned probes), each at the hyperparameters the thesis optimised for it (Table 5; fingerprint: Table 1 with a 2M "

@@ -112,6 +112,17 @@ UNDISCOUNTED_NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR = {**NORM_OBS_LINEAR_ACTOR_AND_
 # The standardised State PCAC with that decay, against its late swings (2 of 5 seeds of `pcac-normalized-2M`)
 NORMALIZED_LINEAR_ACTOR_LR = {**NORMALIZED, **LINEAR_ACTOR_LR}
 
+# Against the turn-overs of Comparing Start State PCAC on HalfCheetah (`benchmarks.final_policies`: its final policies
+# turn over in 17 to 89 of 100 evaluation episodes, seed 0 at a median step of 408, past the thesis's 300-step
+# training rollouts, whose start-state returns never see what comes after):
+# training rollouts of the registered 1000 steps (an empty env_kwargs drops the yml's 300), with the critic and actor
+# steps per rollout scaled by 1000 / 300 so that the updates per env step stay those of Table 6 (16 and 5), and
+# undiscounted start-state returns, so that the compared return is the evaluated one (at gamma 0.99 the steps past
+# 300 would weigh less than 0.05)
+FULL_UNDISCOUNTED_EPISODES = {"env_kwargs": "dict()", "critic_steps": "53", "actor_steps": "17", "gamma": "1.0"}
+# Observations standardised by VecNormalize for policy and critic, which helped the comparing variant on Pendulum
+HALFCHEETAH_CHANGES = {"episodes1000-gamma1": FULL_UNDISCOUNTED_EPISODES, "norm_obs": {"normalize": NORMALIZED["normalize"]}}
+
 
 def best_comparing_2m(n_actors: int, seeds: int = 5) -> Spec:
     """
@@ -233,6 +244,10 @@ SUITES: dict[str, list[Spec]] = {
         # Four actors, against the single seeds that settle far below the others
         best_comparing_2m(4),
     ],
+    "ablation-halfcheetah": [
+        Spec(HALFCHEETAH, "cmp_ss_pcac", 3_000_000, seeds=3),
+        *(Spec(HALFCHEETAH, "cmp_ss_pcac", 3_000_000, label=f"cmp_ss_pcac-{name}", params=params, seeds=3) for name, params in HALFCHEETAH_CHANGES.items()),
+    ],
     "ablation-embeddings": [
         Spec(PENDULUM, "pcac", 2_000_000, label=f"pcac-{name}-2M", params=params, seeds=3) for name, params in TABLE5_EMBEDDINGS.items()
     ],
@@ -244,7 +259,7 @@ SUITES: dict[str, list[Spec]] = {
         *(Spec(PENDULUM, "cmp_ss_pcac", 2_000_000, label=f"cmp_ss_pcac-lin_lr_both-neuron-{init}-2M", params=params, seeds=3) for init, params in COMPARING_NEURON.items()),
     ],
 }
-ABLATIONS = ("ablation-nstep", "ablation-actors", "ablation-pcac", "ablation-comparing", "ablation-comparing-2M", "ablation-probes", "ablation-embeddings")
+ABLATIONS = ("ablation-nstep", "ablation-actors", "ablation-pcac", "ablation-comparing", "ablation-comparing-2M", "ablation-probes", "ablation-embeddings", "ablation-halfcheetah")
 
 
 def find_spec(env: str, label: str) -> Optional[Spec]:

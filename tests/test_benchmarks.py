@@ -197,6 +197,10 @@ def test_every_ablation_change_reaches_the_model(tmp_path, monkeypatch, spec):
         elif isinstance(value, str) and value.startswith("lin_"):
             initial = float(value.removeprefix("lin_"))
             assert getattr(model, name)(1.0) == initial and getattr(model, name)(0.5) == initial / 2, name
+        elif name == "env_kwargs":
+            # Training on the registered episode length instead of the yml's cut
+            assert manager.env_kwargs == value == {} and manager.eval_env_kwargs == {}
+            assert model.get_env().envs[0].spec.max_episode_steps == 1000
         elif name in ("normalize", "env_wrapper"):
             assert manager.normalize if name == "normalize" else manager.env_wrapper is not None
         else:
