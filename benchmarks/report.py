@@ -316,22 +316,40 @@ def plot(results: Path, summary: pd.DataFrame, env: str, algos: list[str], x: st
     plt.close(figure)
 
 
-def wall_ratio(summary: pd.DataFrame, env: str) -> Optional[str]:
+def return_by_wall(curves: list[pd.DataFrame], wall: float) -> float:
     """
+    :param curves: Learning curves, one per seed
+    :param wall: Training wall-clock seconds
+    :return: Mean over seeds of each seed's last evaluation at or before ``wall`` seconds of training
+    """
+    return float(np.mean([curve.eval_mean[curve.wall_s <= wall].iloc[-1] for curve in curves]))
+
+
+def wall_ratio(results: Path, summary: pd.DataFrame, env: str) -> Optional[str]:
+    """
+    :param results: Results folder
     :param summary: Output of :func:`load_summary`
     :param env: Environment id
-    :return: The best PCVF run label's mean return over TD3's (both in the ``halfcheetah`` set), if both ran
+    :return: The best PCVF run label's mean return at TD3's training wall-clock over TD3's final one (both in the
+        ``halfcheetah`` set), and the same at the end of the PCVF runs, if both ran
     """
     rows = summary[summary.env == env]
     means, seeds = rows.groupby("algo").eval_mean.mean(), rows.groupby("algo").seed.nunique()
     pcvf = [spec.name for spec in SUITES["halfcheetah"] if spec.env == env and not spec.match_wall and spec.name in means]
     if "td3" not in means or not pcvf:
         return None
-    best = max(pcvf, key=lambda algo: means[algo])
-    counts = {algo: f"{seeds[algo]} seed{'s' if seeds[algo] > 1 else ''}" for algo in (best, "td3")}
+    td3_wall = float(rows[rows.algo == "td3"].wall_s.median())
+    by_wall = {algo: return_by_wall(load_curves(results, env, algo, sorted(rows[rows.algo == algo].seed)), td3_wall) for algo in pcvf}
+    best_by_wall, best = max(pcvf, key=lambda algo: by_wall[algo]), max(pcvf, key=lambda algo: means[algo])
+    counts = {algo: f"{seeds[algo]} seed{'s' if seeds[algo] > 1 else ''}" for algo in {best_by_wall, best, "td3"}}
+    best_wall = float(rows[rows.algo == best].wall_s.median())
     return (
-        f"At equal training wall-clock, best PCVF run (`{best}`, {means[best]:.1f}, {counts[best]}) over TD3 "
-        f"({means['td3']:.1f}, {counts['td3']}), mean final evaluations: **{means[best] / means['td3']:.2f}**."
+        f"At equal training wall-clock, TD3's ({td3_wall:.0f} s, median over its seeds), best PCVF run by then "
+        f"(`{best_by_wall}`, {by_wall[best_by_wall]:.1f}, {counts[best_by_wall]}: each seed's last evaluation at or "
+        f"before {td3_wall:.0f} s of training) over TD3 ({means['td3']:.1f}, {counts['td3']}, final evaluations): "
+        f"**{by_wall[best_by_wall] / means['td3']:.2f}**. At the end of its budget ({best_wall:.0f} s, "
+        f"{best_wall / td3_wall:.1f}x TD3's time), best PCVF run (`{best}`, {means[best]:.1f}, {counts[best]}) over TD3: "
+        f"**{means[best] / means['td3']:.2f}**."
     )
 
 
@@ -546,7 +564,7 @@ def report(results: Path, output: Path, embeddings: Path, readme: Optional[Path]
         if algos:
             table_text = table(results, summary, env, algos)
             parts += [f"## {env}", section(results, summary, env, algos, env, output, table_text)]
-            ratio = wall_ratio(summary, env)
+            ratio = wall_ratio(results, summary, env)
             if ratio:
                 parts.append(ratio)
             if readme is not None:

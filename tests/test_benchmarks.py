@@ -328,7 +328,11 @@ def test_report_from_fake_csvs(tmp_path):
     assert "20k |" in text and "(**shorter run**)" not in text.split("`td3`")[1].split("\n")[0]
     assert "--suite pendulum-pcvf --algos pcac --seeds 0 1 2 3 4 --timesteps 200000" in text
     assert "rl-zoo3 benchmark.md" in text and "thesis" in text
-    assert "(`cmp_pcac`, 3000.0, 3 seeds) over TD3 (6000.0, 3 seeds), mean final evaluations: **0.50**" in text
+    # TD3 trains 24 s (12 evaluations 2 s apart), cmp_pcac 40 s: compared at 24 s, and at its end
+    by_wall = np.mean([curve.eval_mean.iloc[12] for curve in report.load_curves(results, "HalfCheetah-v5", "cmp_pcac", [0, 1, 2])])
+    assert f"best PCVF run by then (`cmp_pcac`, {by_wall:.1f}, 3 seeds: each seed's last evaluation at or before 24 s" in text
+    assert f"over TD3 (6000.0, 3 seeds, final evaluations): **{by_wall / 6000:.2f}**" in text
+    assert "(40 s, 1.7x TD3's time), best PCVF run (`cmp_pcac`, 3000.0, 3 seeds) over TD3: **0.50**" in text
     assert "-220.0 +/- 0.0" in text  # mean over actors of the 2-actor run
     # Last quarter of td3 seed 0: the evaluations at 15k..20k steps
     td3_curve = report.load_curves(results, "Pendulum-v1", "td3", [0])[0]
