@@ -148,12 +148,17 @@ def matched_wall(spec: Spec, rows: list[dict[str, str]]) -> Optional[float]:
     """
     :param spec: A ``match_wall`` spec
     :param rows: Rows of ``summary.csv``
-    :return: The median training time of the finished PCVF runs of its suite on its env, or None
+    :return: The median training time of the finished ``match_wall`` runs of its suite on its env, so that every
+        baseline seed trains as long as the first one did; before there is one, that of the suite's finished PCVF runs
+        on its env; or None
     """
     suite = next(specs for specs in SUITES.values() if spec in specs)
-    peers = {other.name for other in suite if other.env == spec.env and not other.match_wall}
-    walls = [float(row["wall_s"]) for row in rows if row["env"] == spec.env and row["algo"] in peers]
-    return statistics.median(walls) if walls else None
+    walls: dict[bool, list[float]] = {True: [], False: []}
+    for other in suite:
+        if other.env == spec.env:
+            walls[other.match_wall] += [float(row["wall_s"]) for row in rows if row["env"] == spec.env and row["algo"] == other.name]
+    matched = walls[True] or walls[False]
+    return statistics.median(matched) if matched else None
 
 
 class Runner:

@@ -245,8 +245,13 @@ def test_is_done_and_matched_wall():
     walled = Run(spec, seed=0, budget=20_000, eval_freq=1000, eval_episodes=10, max_wall_s=100.0)
     assert walled.is_done([{**row, "env_steps": "5000"}])
     td3 = next(spec for spec in SUITES["halfcheetah"] if spec.key == "td3")
-    rows = [dict(env="HalfCheetah-v5", algo=algo, wall_s=wall) for algo, wall in (("cmp_pcac", "100"), ("nstep_pcac", "300"), ("td3", "9"))]
+    rows = [dict(env="HalfCheetah-v5", algo=algo, wall_s=wall) for algo, wall in (("cmp_pcac", "100"), ("nstep_pcac", "300"), ("cmp_ss_pcac-norm_obs", "9"))]
+    rows.append(dict(env="Pendulum-v1", algo="td3", wall_s="7"))
     assert matched_wall(td3, rows) == 200.0 and matched_wall(td3, []) is None
+    # Once a baseline seed has finished, the others (PPO's too) train as long as it did, whatever PCVF runs finish since
+    rows.append(dict(env="HalfCheetah-v5", algo="td3", wall_s="150"))
+    ppo = next(spec for spec in SUITES["halfcheetah"] if spec.key == "ppo")
+    assert matched_wall(td3, rows) == 150.0 and matched_wall(ppo, rows) == 150.0
     nstep = Run(SUITES["ablation-nstep"][0], seed=3, budget=1000, eval_freq=100, eval_episodes=10, max_wall_s=5.0, extra_params=("tau:1.0",))
     command = nstep.command(Path("c.csv"), Path("logs"))
     assert command[command.index("--algo") + 1] == "nstep_pcac" and command[command.index("--seed") + 1] == "3"
