@@ -13,8 +13,12 @@ from sb3_pcvf.embeddings.neuron import INPUT_INITS
 PENDULUM = "Pendulum-v1"
 HALFCHEETAH = "HalfCheetah-v5"
 PCVF_KEYS = ("pcac", "ss_pcac", "sa_pcac", "nstep_pcac", "cmp_pcac", "cmp_ss_pcac", "pssvf", "psvf", "pavf")
-# The thesis's best variants (Figures 13, 14, 17): defaults of the 2M-step and HalfCheetah sets
-PENDULUM_BEST = ("nstep_pcac", "cmp_ss_pcac", "pcac")
+# The three best of the 1M Pendulum table here (mean over 5 seeds: cmp_ss_pcac -294.0, cmp_pcac -349.9; nstep_pcac
+# -612.6 on its one seed, the next key ss_pcac -1250.0), continued to 2M; the thesis's were nstep_pcac, cmp_ss_pcac and
+# pcac (Figures 13, 14, 17), but State PCAC at its settings stays at its untrained level by 1M here (its 2M run for
+# the State PCAC target is pcac-normalized-2M of ablation-pcac)
+PENDULUM_BEST = ("cmp_ss_pcac", "cmp_pcac", "nstep_pcac")
+# The thesis's best HalfCheetah variants (Figures 14, 17)
 HALFCHEETAH_BEST = ("cmp_pcac", "nstep_pcac", "cmp_ss_pcac")
 
 
