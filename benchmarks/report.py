@@ -232,7 +232,7 @@ def table(results: Path, summary: pd.DataFrame, env: str, algos: list[str], acto
         cells.append(f"{late.mean():.1f} +/- {late.std():.1f}" if len(late) > 1 else (f"{late.mean():.1f}" if len(late) else "-"))
         if actors:
             over_actors = np.array([curve.actors_mean.iloc[-1] for curve in curves])
-            cells.append(f"{over_actors.mean():.1f} +/- {over_actors.std():.1f}")
+            cells.append(f"{over_actors.mean():.1f} +/- {over_actors.std():.1f}" if len(over_actors) > 1 else f"{over_actors.mean():.1f}")
         cpu = np.mean([curve.cpu_s.iloc[-1] for curve in curves]) if curves else float("nan")
         dates = sorted(set(rows.date))
         cells += [f"{rows.wall_s.mean():.0f}", f"{cpu:.0f}", dates[0] if len(dates) == 1 else f"{dates[0]}..{dates[-1]}"]
