@@ -25,7 +25,7 @@ import pandas as pd  # noqa: E402
 from arch.bootstrap import IIDBootstrap  # noqa: E402
 from rliable import metrics  # noqa: E402
 
-from benchmarks.suites import ABLATIONS, PENDULUM, SUITES, find_spec, issue_budget, suite_of  # noqa: E402
+from benchmarks.suites import ABLATIONS, HALFCHEETAH, PENDULUM, SUITES, find_spec, issue_budget, suite_of  # noqa: E402
 
 BENCHMARKS = Path(__file__).parent
 RESULTS = BENCHMARKS / "results"
@@ -325,17 +325,18 @@ def return_by_wall(curves: list[pd.DataFrame], wall: float) -> float:
     return float(np.mean([curve.eval_mean[curve.wall_s <= wall].iloc[-1] for curve in curves]))
 
 
-def wall_ratio(results: Path, summary: pd.DataFrame, env: str) -> Optional[str]:
+def wall_ratio(results: Path, summary: pd.DataFrame, env: str, suite: str = "halfcheetah") -> Optional[str]:
     """
     :param results: Results folder
     :param summary: Output of :func:`load_summary`
     :param env: Environment id
-    :return: The best PCVF run label's mean return at TD3's training wall-clock over TD3's final one (both in the
-        ``halfcheetah`` set), and the same at the end of the PCVF runs, if both ran
+    :param suite: Run set whose PCVF runs are compared (TD3 is always the ``halfcheetah`` set's)
+    :return: The best PCVF run label's mean return at TD3's training wall-clock over TD3's final one, and the same
+        at the end of the PCVF runs, if both ran
     """
     rows = summary[summary.env == env]
     means, seeds = rows.groupby("algo").eval_mean.mean(), rows.groupby("algo").seed.nunique()
-    pcvf = [spec.name for spec in SUITES["halfcheetah"] if spec.env == env and not spec.match_wall and spec.name in means]
+    pcvf = [spec.name for spec in SUITES[suite] if spec.env == env and not spec.match_wall and spec.name in means]
     if "td3" not in means or not pcvf:
         return None
     td3_wall = float(rows[rows.algo == "td3"].wall_s.median())
@@ -344,12 +345,12 @@ def wall_ratio(results: Path, summary: pd.DataFrame, env: str) -> Optional[str]:
     counts = {algo: f"{seeds[algo]} seed{'s' if seeds[algo] > 1 else ''}" for algo in {best_by_wall, best, "td3"}}
     best_wall = float(rows[rows.algo == best].wall_s.median())
     return (
-        f"At equal training wall-clock, TD3's ({td3_wall:.0f} s, median over its seeds), best PCVF run by then "
-        f"(`{best_by_wall}`, {by_wall[best_by_wall]:.1f}, {counts[best_by_wall]}: each seed's last evaluation at or "
+        f"At equal training wall-clock, TD3's ({td3_wall:.0f} s, median over its seeds), best PCVF run of `{suite}` by "
+        f"then (`{best_by_wall}`, {by_wall[best_by_wall]:.1f}, {counts[best_by_wall]}: each seed's last evaluation at or "
         f"before {td3_wall:.0f} s of training) over TD3 ({means['td3']:.1f}, {counts['td3']}, final evaluations): "
         f"**{by_wall[best_by_wall] / means['td3']:.2f}**. At the end of its budget ({best_wall:.0f} s, "
-        f"{best_wall / td3_wall:.1f}x TD3's time), best PCVF run (`{best}`, {means[best]:.1f}, {counts[best]}) over TD3: "
-        f"**{means[best] / means['td3']:.2f}**."
+        f"{best_wall / td3_wall:.1f}x TD3's time), best PCVF run of `{suite}` (`{best}`, {means[best]:.1f}, "
+        f"{counts[best]}) over TD3: **{means[best] / means['td3']:.2f}**."
     )
 
 
@@ -584,6 +585,9 @@ def report(results: Path, output: Path, embeddings: Path, readme: Optional[Path]
         if labels:
             table_text = table(results, summary, env, labels, actors=suite == "ablation-actors")
             parts += [f"## Ablation `{suite}` ({env})", ABLATION_PUBLISHED[suite], section(results, summary, env, labels, suite, output, table_text)]
+            ratio = wall_ratio(results, summary, env, suite) if env == HALFCHEETAH else None
+            if ratio:
+                parts.append(ratio)
     if (results / "critic_diagnostics.csv").exists():
         parts += ["## What State PCAC's critic knows about the actor's neighbourhood (Pendulum-v1)",
                   critic_diagnostics(results / "critic_diagnostics.csv")]  # fmt: skip

@@ -319,6 +319,7 @@ def test_report_from_fake_csvs(tmp_path):
     for seed in range(3):
         rows.append(write_fake_run(results, "HalfCheetah-v5", "cmp_pcac", seed, list(range(0, 3_000_001, 150_000)), 3000.0))
         rows.append(write_fake_run(results, "HalfCheetah-v5", "td3", seed, list(range(0, 300_001, 25_000)), 6000.0))
+    rows.append(write_fake_run(results, "HalfCheetah-v5", "cmp_ss_pcac-norm_obs", 0, list(range(0, 3_000_001, 150_000)), 4500.0))
     for row in rows:
         append_summary(results / "summary.csv", row)
     embeddings = tmp_path / "RESULTS_embeddings.md"
@@ -335,9 +336,16 @@ def test_report_from_fake_csvs(tmp_path):
     assert "rl-zoo3 benchmark.md" in text and "thesis" in text
     # TD3 trains 24 s (12 evaluations 2 s apart), cmp_pcac 40 s: compared at 24 s, and at its end
     by_wall = np.mean([curve.eval_mean.iloc[12] for curve in report.load_curves(results, "HalfCheetah-v5", "cmp_pcac", [0, 1, 2])])
-    assert f"best PCVF run by then (`cmp_pcac`, {by_wall:.1f}, 3 seeds: each seed's last evaluation at or before 24 s" in text
-    assert f"over TD3 (6000.0, 3 seeds, final evaluations): **{by_wall / 6000:.2f}**" in text
-    assert "(40 s, 1.7x TD3's time), best PCVF run (`cmp_pcac`, 3000.0, 3 seeds) over TD3: **0.50**" in text
+    headline, ablations = text.split("## Ablation", 1)
+    assert f"best PCVF run of `halfcheetah` by then (`cmp_pcac`, {by_wall:.1f}, 3 seeds: each seed's last evaluation at or before 24 s" in headline
+    assert f"over TD3 (6000.0, 3 seeds, final evaluations): **{by_wall / 6000:.2f}**" in headline
+    assert "(40 s, 1.7x TD3's time), best PCVF run of `halfcheetah` (`cmp_pcac`, 3000.0, 3 seeds) over TD3: **0.50**" in headline
+    # The HalfCheetah ablation's own runs against the same TD3; the Pendulum ablations get no ratio
+    norm_obs = ablations.split("## Ablation `ablation-halfcheetah`")[1]
+    norm_obs_by_wall = report.load_curves(results, "HalfCheetah-v5", "cmp_ss_pcac-norm_obs", [0])[0].eval_mean.iloc[12]
+    assert f"best PCVF run of `ablation-halfcheetah` by then (`cmp_ss_pcac-norm_obs`, {norm_obs_by_wall:.1f}, 1 seed:" in norm_obs
+    assert "best PCVF run of `ablation-halfcheetah` (`cmp_ss_pcac-norm_obs`, 4500.0, 1 seed) over TD3: **0.75**" in norm_obs
+    assert ablations.count("At equal training wall-clock") == 1
     assert "-220.0 +/- 0.0" in text  # mean over actors of the 2-actor run
     # Last quarter of td3 seed 0: the evaluations at 15k..20k steps
     td3_curve = report.load_curves(results, "Pendulum-v1", "td3", [0])[0]
