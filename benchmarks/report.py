@@ -34,6 +34,8 @@ EMBEDDINGS = BENCHMARKS / "RESULTS_embeddings.md"
 README = BENCHMARKS.parent / "README.md"
 HEADLINE_MARKERS = ("<!-- benchmarks.report headline: start -->", "<!-- benchmarks.report headline: end -->")
 BOOTSTRAP_REPS = 2000
+# The run sets of HalfCheetah PCVF runs that the headline ratio against TD3 takes its best variant from
+HALFCHEETAH_SUITES = ("halfcheetah", "ablation-halfcheetah")
 ZOO = "rl-zoo3 benchmark.md"
 # Published figures (/work/shared/ANCHORS.md); "about" figures are read off the thesis's plots (+/- 100)
 PUBLISHED: dict[tuple[str, str], str] = {
@@ -325,31 +327,33 @@ def return_by_wall(curves: list[pd.DataFrame], wall: float) -> float:
     return float(np.mean([curve.eval_mean[curve.wall_s <= wall].iloc[-1] for curve in curves]))
 
 
-def wall_ratio(results: Path, summary: pd.DataFrame, env: str, suite: str = "halfcheetah") -> Optional[str]:
+def wall_ratio(results: Path, summary: pd.DataFrame, env: str, suites: tuple[str, ...]) -> Optional[str]:
     """
     :param results: Results folder
     :param summary: Output of :func:`load_summary`
     :param env: Environment id
-    :param suite: Run set whose PCVF runs are compared (TD3 is always the ``halfcheetah`` set's)
+    :param suites: Run sets whose PCVF runs are compared (TD3 is always the ``halfcheetah`` set's)
     :return: The best PCVF run label's mean return at TD3's training wall-clock over TD3's final one, and the same
         at the end of the PCVF runs, if both ran
     """
     rows = summary[summary.env == env]
     means, seeds = rows.groupby("algo").eval_mean.mean(), rows.groupby("algo").seed.nunique()
-    pcvf = [spec.name for spec in SUITES[suite] if spec.env == env and not spec.match_wall and spec.name in means]
+    labels = dict.fromkeys(spec.name for suite in suites for spec in SUITES[suite] if spec.env == env and not spec.match_wall)
+    pcvf = [label for label in labels if label in means]
     if "td3" not in means or not pcvf:
         return None
+    sets = ", ".join(f"`{suite}`" for suite in suites)
     td3_wall = float(rows[rows.algo == "td3"].wall_s.median())
     by_wall = {algo: return_by_wall(load_curves(results, env, algo, sorted(rows[rows.algo == algo].seed)), td3_wall) for algo in pcvf}
     best_by_wall, best = max(pcvf, key=lambda algo: by_wall[algo]), max(pcvf, key=lambda algo: means[algo])
     counts = {algo: f"{seeds[algo]} seed{'s' if seeds[algo] > 1 else ''}" for algo in {best_by_wall, best, "td3"}}
     best_wall = float(rows[rows.algo == best].wall_s.median())
     return (
-        f"At equal training wall-clock, TD3's ({td3_wall:.0f} s, median over its seeds), best PCVF run of `{suite}` by "
+        f"At equal training wall-clock, TD3's ({td3_wall:.0f} s, median over its seeds), best PCVF run of {sets} by "
         f"then (`{best_by_wall}`, {by_wall[best_by_wall]:.1f}, {counts[best_by_wall]}: each seed's last evaluation at or "
         f"before {td3_wall:.0f} s of training) over TD3 ({means['td3']:.1f}, {counts['td3']}, final evaluations): "
         f"**{by_wall[best_by_wall] / means['td3']:.2f}**. At the end of its budget ({best_wall:.0f} s, "
-        f"{best_wall / td3_wall:.1f}x TD3's time), best PCVF run of `{suite}` (`{best}`, {means[best]:.1f}, "
+        f"{best_wall / td3_wall:.1f}x TD3's time), best PCVF run of {sets} (`{best}`, {means[best]:.1f}, "
         f"{counts[best]}) over TD3: **{means[best] / means['td3']:.2f}**."
     )
 
@@ -565,7 +569,7 @@ def report(results: Path, output: Path, embeddings: Path, readme: Optional[Path]
         if algos:
             table_text = table(results, summary, env, algos)
             parts += [f"## {env}", section(results, summary, env, algos, env, output, table_text)]
-            ratio = wall_ratio(results, summary, env)
+            ratio = wall_ratio(results, summary, env, HALFCHEETAH_SUITES) if env == HALFCHEETAH else None
             if ratio:
                 parts.append(ratio)
             if readme is not None:
@@ -585,7 +589,7 @@ def report(results: Path, output: Path, embeddings: Path, readme: Optional[Path]
         if labels:
             table_text = table(results, summary, env, labels, actors=suite == "ablation-actors")
             parts += [f"## Ablation `{suite}` ({env})", ABLATION_PUBLISHED[suite], section(results, summary, env, labels, suite, output, table_text)]
-            ratio = wall_ratio(results, summary, env, suite) if env == HALFCHEETAH else None
+            ratio = wall_ratio(results, summary, env, (suite,)) if env == HALFCHEETAH else None
             if ratio:
                 parts.append(ratio)
     if (results / "critic_diagnostics.csv").exists():

@@ -336,13 +336,20 @@ def test_report_from_fake_csvs(tmp_path):
     assert "rl-zoo3 benchmark.md" in text and "thesis" in text
     # TD3 trains 24 s (12 evaluations 2 s apart), cmp_pcac 40 s: compared at 24 s, and at its end
     by_wall = np.mean([curve.eval_mean.iloc[12] for curve in report.load_curves(results, "HalfCheetah-v5", "cmp_pcac", [0, 1, 2])])
+    summary = report.load_summary(results)
+    halfcheetah_only = report.wall_ratio(results, summary, "HalfCheetah-v5", ("halfcheetah",))
+    assert f"best PCVF run of `halfcheetah` by then (`cmp_pcac`, {by_wall:.1f}, 3 seeds: each seed's last evaluation at or before 24 s" in halfcheetah_only
+    assert f"over TD3 (6000.0, 3 seeds, final evaluations): **{by_wall / 6000:.2f}**" in halfcheetah_only
+    assert "(40 s, 1.7x TD3's time), best PCVF run of `halfcheetah` (`cmp_pcac`, 3000.0, 3 seeds) over TD3: **0.50**" in halfcheetah_only
+    # The headline takes the best of both HalfCheetah sets: the ablation's norm_obs run
     headline, ablations = text.split("## Ablation", 1)
-    assert f"best PCVF run of `halfcheetah` by then (`cmp_pcac`, {by_wall:.1f}, 3 seeds: each seed's last evaluation at or before 24 s" in headline
-    assert f"over TD3 (6000.0, 3 seeds, final evaluations): **{by_wall / 6000:.2f}**" in headline
-    assert "(40 s, 1.7x TD3's time), best PCVF run of `halfcheetah` (`cmp_pcac`, 3000.0, 3 seeds) over TD3: **0.50**" in headline
+    norm_obs_by_wall = report.load_curves(results, "HalfCheetah-v5", "cmp_ss_pcac-norm_obs", [0])[0].eval_mean.iloc[12]
+    both = "best PCVF run of `halfcheetah`, `ablation-halfcheetah`"
+    assert f"{both} by then (`cmp_ss_pcac-norm_obs`, {norm_obs_by_wall:.1f}, 1 seed:" in headline
+    assert f"{both} (`cmp_ss_pcac-norm_obs`, 4500.0, 1 seed) over TD3: **0.75**" in headline
+    assert headline.count("At equal training wall-clock") == 1  # none for Pendulum-v1
     # The HalfCheetah ablation's own runs against the same TD3; the Pendulum ablations get no ratio
     norm_obs = ablations.split("## Ablation `ablation-halfcheetah`")[1]
-    norm_obs_by_wall = report.load_curves(results, "HalfCheetah-v5", "cmp_ss_pcac-norm_obs", [0])[0].eval_mean.iloc[12]
     assert f"best PCVF run of `ablation-halfcheetah` by then (`cmp_ss_pcac-norm_obs`, {norm_obs_by_wall:.1f}, 1 seed:" in norm_obs
     assert "best PCVF run of `ablation-halfcheetah` (`cmp_ss_pcac-norm_obs`, 4500.0, 1 seed) over TD3: **0.75**" in norm_obs
     assert ablations.count("At equal training wall-clock") == 1
