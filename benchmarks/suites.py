@@ -125,7 +125,14 @@ NORMALIZED_LINEAR_ACTOR_LR = {**NORMALIZED, **LINEAR_ACTOR_LR}
 # 300 would weigh less than 0.05)
 FULL_UNDISCOUNTED_EPISODES = {"env_kwargs": "dict()", "critic_steps": "53", "actor_steps": "17", "gamma": "1.0"}
 # Observations standardised by VecNormalize for policy and critic, which helped the comparing variant on Pendulum
-HALFCHEETAH_CHANGES = {"episodes1000-gamma1": FULL_UNDISCOUNTED_EPISODES, "norm_obs": {"normalize": NORMALIZED["normalize"]}}
+HALFCHEETAH_NORM_OBS = {"normalize": NORMALIZED["normalize"]}
+# With it, each seed settles on one gait and holds it (3,300 / 2,440 / 1,770 over the second half of training): four
+# actors sharing the critic (thesis 5.3), the best one evaluated, so that a run keeps the best of four gaits
+HALFCHEETAH_CHANGES = {
+    "episodes1000-gamma1": FULL_UNDISCOUNTED_EPISODES,
+    "norm_obs": HALFCHEETAH_NORM_OBS,
+    "norm_obs-actors4": {**HALFCHEETAH_NORM_OBS, "n_actors": "4"},
+}
 
 
 def best_comparing_2m(n_actors: int, seeds: int = 5) -> Spec:
