@@ -112,7 +112,8 @@ ABLATION_PUBLISHED = {
     "instead of 300 with undiscounted start-state returns, so that the compared return is the evaluated one, and "
     "critic and actor steps per rollout scaled by 1000 / 300 to keep the updates per env step "
     "(`episodes1000-gamma1`), and against observations standardised by VecNormalize for policy and critic "
-    "(`norm_obs`). A variant without a row below was not run.",
+    "(`norm_obs`), and that with four actors sharing the critic (`norm_obs-actors4`, thesis 5.3; its final eval is "
+    "the best actor's on the same 10 episodes, biased upward). A variant without a row below was not run.",
     "ablation-embeddings": "Thesis 4.3, Figure 8 (Pendulum-v0, 10 runs of 10M steps each): State PCAC with the flat "
     "parameter vector (`flat`), the neuron embedding (`neuron`, 512 dimensions) and fingerprinting (`fingerprint`, 512 "
     "learned probes), each at the hyperparameters the thesis optimised for it (Table 5; fingerprint: Table 1 with a 2M "
