@@ -211,8 +211,8 @@ SUITES: dict[str, list[Spec]] = {
         for n in (25, 50, 100, 200)
     ],
     # On the best comparing variant (State PCAC at the thesis's settings does not learn by 1M here); one and four
-    # actors are runs of ablation-comparing-2M
-    "ablation-actors": [best_comparing_2m(n, seeds=5 if n in (1, 4) else 3) for n in (1, 2, 4, 8, 16)],
+    # actors are runs of ablation-comparing-2M; eight on 5 seeds, as a candidate for the Pendulum target
+    "ablation-actors": [best_comparing_2m(n, seeds=5 if n in (1, 4, 8) else 3) for n in (1, 2, 4, 8, 16)],
     "ablation-pcac": [
         Spec(PENDULUM, "pcac", 1_000_000, seeds=3),
         *(Spec(PENDULUM, "pcac", 1_000_000, label=f"pcac-{name}", params=params, seeds=3) for name, params in PCAC_CHANGES.items()),
