@@ -128,10 +128,16 @@ FULL_UNDISCOUNTED_EPISODES = {"env_kwargs": "dict()", "critic_steps": "53", "act
 HALFCHEETAH_NORM_OBS = {"normalize": NORMALIZED["normalize"]}
 # With it, each seed settles on one gait and holds it (3,300 / 2,440 / 1,770 over the second half of training): four
 # actors sharing the critic (thesis 5.3), the best one evaluated, so that a run keeps the best of four gaits
+# Both plateau from about 1.5M steps on. Parameter noise 0.1 is twice the spread of the actor's initial hidden
+# weights (uniform in +-1/sqrt(128), std 0.05), and with epsilon 0 the actor itself is never rolled out, so the critic
+# ranks only policies far from the one it improves: noise scales drawn log-uniformly from [0.01, 0.1] per exploration
+# policy, so that it also sees the actor's own neighbourhood
+HALFCHEETAH_LOCAL_NOISE = {**HALFCHEETAH_NORM_OBS, "noise_std": "(0.01, 0.1)"}
 HALFCHEETAH_CHANGES = {
     "episodes1000-gamma1": FULL_UNDISCOUNTED_EPISODES,
     "norm_obs": HALFCHEETAH_NORM_OBS,
     "norm_obs-actors4": {**HALFCHEETAH_NORM_OBS, "n_actors": "4"},
+    "norm_obs-noise_range": HALFCHEETAH_LOCAL_NOISE,
 }
 
 
