@@ -133,11 +133,15 @@ HALFCHEETAH_NORM_OBS = {"normalize": NORMALIZED["normalize"]}
 # ranks only policies far from the one it improves: noise scales drawn log-uniformly from [0.01, 0.1] per exploration
 # policy, so that it also sees the actor's own neighbourhood
 HALFCHEETAH_LOCAL_NOISE = {**HALFCHEETAH_NORM_OBS, "noise_std": "(0.01, 0.1)"}
+# Or the plateau is the actor's pace: Table 6's learning rate 3e-5 was set for raw observations; with standardised
+# ones, the Pendulum variants' 1e-4
+HALFCHEETAH_NORM_OBS_LR = {**HALFCHEETAH_NORM_OBS, "learning_rate": "1e-4"}
 HALFCHEETAH_CHANGES = {
     "episodes1000-gamma1": FULL_UNDISCOUNTED_EPISODES,
     "norm_obs": HALFCHEETAH_NORM_OBS,
     "norm_obs-actors4": {**HALFCHEETAH_NORM_OBS, "n_actors": "4"},
     "norm_obs-noise_range": HALFCHEETAH_LOCAL_NOISE,
+    "norm_obs-lr1e-4": HALFCHEETAH_NORM_OBS_LR,
 }
 
 

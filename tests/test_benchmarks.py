@@ -197,6 +197,9 @@ def test_every_ablation_change_reaches_the_model(tmp_path, monkeypatch, spec):
         elif isinstance(value, str) and value.startswith("lin_"):
             initial = float(value.removeprefix("lin_"))
             assert getattr(model, name)(1.0) == initial and getattr(model, name)(0.5) == initial / 2, name
+        elif name == "learning_rate":
+            # SB3 keeps a constant learning rate as a constant schedule
+            assert model.learning_rate(1.0) == model.learning_rate(0.0) == value, name
         elif name == "env_kwargs":
             # Training on the registered episode length instead of the yml's cut
             assert manager.env_kwargs == value == {} and manager.eval_env_kwargs == {}
