@@ -126,16 +126,17 @@ NORMALIZED_LINEAR_ACTOR_LR = {**NORMALIZED, **LINEAR_ACTOR_LR}
 FULL_UNDISCOUNTED_EPISODES = {"env_kwargs": "dict()", "critic_steps": "53", "actor_steps": "17", "gamma": "1.0"}
 # Observations standardised by VecNormalize for policy and critic, which helped the comparing variant on Pendulum
 HALFCHEETAH_NORM_OBS = {"normalize": NORMALIZED["normalize"]}
-# With it, each seed settles on one gait and holds it (3,300 / 2,440 / 1,770 over the second half of training): four
-# actors sharing the critic (thesis 5.3), the best one evaluated, so that a run keeps the best of four gaits
-# Both plateau from about 1.5M steps on. Parameter noise 0.1 is twice the spread of the actor's initial hidden
-# weights (uniform in +-1/sqrt(128), std 0.05), and with epsilon 0 the actor itself is never rolled out, so the critic
-# ranks only policies far from the one it improves: noise scales drawn log-uniformly from [0.01, 0.1] per exploration
-# policy, so that it also sees the actor's own neighbourhood
+# The norm_obs runs plateau from about 1.5M steps on. Parameter noise 0.1 is twice the spread of the actor's
+# initial hidden weights (uniform in +-1/sqrt(128), std 0.05), and with epsilon 0 the actor itself is never rolled out,
+# so the critic ranks only policies far from the one it improves: noise scales drawn log-uniformly from [0.01, 0.1]
+# per exploration policy, so that it also sees the actor's own neighbourhood (worse on seeds 0 and 1, and the final
+# policies turn over more often)
 HALFCHEETAH_LOCAL_NOISE = {**HALFCHEETAH_NORM_OBS, "noise_std": "(0.01, 0.1)"}
 # Or the plateau is the actor's pace: Table 6's learning rate 3e-5 was set for raw observations; with standardised
 # ones, the Pendulum variants' 1e-4
 HALFCHEETAH_NORM_OBS_LR = {**HALFCHEETAH_NORM_OBS, "learning_rate": "1e-4"}
+# With norm_obs, each seed settles on one gait and holds it (3,300 / 2,440 / 1,770 over the second half of training):
+# four actors sharing the critic (thesis 5.3), the best one evaluated, so that a run keeps the best of four gaits
 HALFCHEETAH_CHANGES = {
     "episodes1000-gamma1": FULL_UNDISCOUNTED_EPISODES,
     "norm_obs": HALFCHEETAH_NORM_OBS,
