@@ -133,7 +133,7 @@ HALFCHEETAH_NORM_OBS = {"normalize": NORMALIZED["normalize"]}
 # policies turn over more often)
 HALFCHEETAH_LOCAL_NOISE = {**HALFCHEETAH_NORM_OBS, "noise_std": "(0.01, 0.1)"}
 # Or the plateau is the actor's pace: Table 6's learning rate 3e-5 was set for raw observations; with standardised
-# ones, the Pendulum variants' 1e-4
+# ones, the Pendulum variants' 1e-4 (worse on seeds 0 and 1: slower, or swinging widely)
 HALFCHEETAH_NORM_OBS_LR = {**HALFCHEETAH_NORM_OBS, "learning_rate": "1e-4"}
 # Or the plateau is the objective: at gamma 0.99 the start-state return of a 300-step rollout weighs step 100 at 0.37
 # and step 200 at 0.13, so the critic ranks policies mostly by how fast they set off, while the evaluation sums 1000
