@@ -137,7 +137,8 @@ HALFCHEETAH_LOCAL_NOISE = {**HALFCHEETAH_NORM_OBS, "noise_std": "(0.01, 0.1)"}
 HALFCHEETAH_NORM_OBS_LR = {**HALFCHEETAH_NORM_OBS, "learning_rate": "1e-4"}
 # Or the plateau is the objective: at gamma 0.99 the start-state return of a 300-step rollout weighs step 100 at 0.37
 # and step 200 at 0.13, so the critic ranks policies mostly by how fast they set off, while the evaluation sums 1000
-# steps undiscounted; undiscounted returns of the same 300-step rollouts (cheaper than `episodes1000-gamma1`)
+# steps undiscounted; undiscounted returns of the same 300-step rollouts (cheaper than `episodes1000-gamma1`; worse
+# on seed 0, whose final policy turns over in 85 of 100 episodes)
 HALFCHEETAH_NORM_OBS_UNDISCOUNTED = {**HALFCHEETAH_NORM_OBS, "gamma": "1.0"}
 # With norm_obs, each seed settles on one gait and holds it (3,300 / 2,440 / 1,770 over the second half of training):
 # four actors sharing the critic (thesis 5.3), the best one evaluated, so that a run keeps the best of four gaits
