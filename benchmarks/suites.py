@@ -150,7 +150,8 @@ HALFCHEETAH_CHANGES = {
     "norm_obs-lr1e-4": HALFCHEETAH_NORM_OBS_LR,
     "norm_obs-gamma1": HALFCHEETAH_NORM_OBS_UNDISCOUNTED,
     # Four actors did better than one on two of three seeds, with the spread between seeds grown: eight, as on
-    # Pendulum (`cmp_ss_pcac-norm_obs-lin_lr_both-actors8-2M`, the best variant there), for more gaits per run
+    # Pendulum (`cmp_ss_pcac-norm_obs-lin_lr_both-actors8-2M`, the best variant there), for more gaits per run (worse
+    # on seed 0: slower early, as with four, and 1,687 at 3M)
     "norm_obs-actors8": {**HALFCHEETAH_NORM_OBS, "n_actors": "8"},
 }
 
