@@ -119,7 +119,8 @@ ABLATION_PUBLISHED = {
     "the actor's learning rate 1e-4 (the Pendulum variants') instead of 3e-5 (`norm_obs-lr1e-4`), and `norm_obs` with "
     "undiscounted start-state returns of the same 300-step rollouts (`norm_obs-gamma1`: at gamma 0.99 step 100 weighs "
     "0.37 and step 200 0.13, the evaluation weighs all 1000 steps alike), and `norm_obs` with eight actors sharing the "
-    "critic (`norm_obs-actors8`, biased upward as `norm_obs-actors4`). A variant without a row below was not run.",
+    "critic (`norm_obs-actors8`, biased upward as `norm_obs-actors4`), and `norm_obs` with parameter noise 0.2 instead "
+    "of 0.1 (`norm_obs-noise0.2`: standardised inputs shrink what the same weight noise changes). A variant without a row below was not run.",
     "ablation-embeddings": "Thesis 4.3, Figure 8 (Pendulum-v0, 10 runs of 10M steps each): State PCAC with the flat "
     "parameter vector (`flat`), the neuron embedding (`neuron`, 512 dimensions) and fingerprinting (`fingerprint`, 512 "
     "learned probes), each at the hyperparameters the thesis optimised for it (Table 5; fingerprint: Table 1 with a 2M "

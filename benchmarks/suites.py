@@ -153,6 +153,10 @@ HALFCHEETAH_CHANGES = {
     # Pendulum (`cmp_ss_pcac-norm_obs-lin_lr_both-actors8-2M`, the best variant there), for more gaits per run (worse
     # on seed 0: slower early, as with four, and 1,687 at 3M)
     "norm_obs-actors8": {**HALFCHEETAH_NORM_OBS, "n_actors": "8"},
+    # Table 6's noise 0.1 was tuned on raw observations, some of whose velocities spread far beyond 1; standardised
+    # inputs shrink what the same weight noise does to the first layer, so the explored policies lie closer together
+    # than the thesis's: twice the noise (the opposite of `norm_obs-noise_range`, which did worse)
+    "norm_obs-noise0.2": {**HALFCHEETAH_NORM_OBS, "noise_std": "0.2"},
 }
 
 
