@@ -155,8 +155,12 @@ HALFCHEETAH_CHANGES = {
     "norm_obs-actors8": {**HALFCHEETAH_NORM_OBS, "n_actors": "8"},
     # Table 6's noise 0.1 was tuned on raw observations, some of whose velocities spread far beyond 1; standardised
     # inputs shrink what the same weight noise does to the first layer, so the explored policies lie closer together
-    # than the thesis's: twice the noise (the opposite of `norm_obs-noise_range`, which did worse)
+    # than the thesis's: twice the noise (the opposite of `norm_obs-noise_range`, which did worse; stopped on seed 0
+    # at 887k steps: every evaluation below 0, from -299 to -512, and the exploration rollouts' mean return about -130)
     "norm_obs-noise0.2": {**HALFCHEETAH_NORM_OBS, "noise_std": "0.2"},
+    # Near a plateau the actor and its neighbours differ little in return, and 16 classifier steps of 32 pairs per
+    # rollout may not rank them finely enough to climb on: twice the critic steps, the actor's unchanged
+    "norm_obs-critic32": {**HALFCHEETAH_NORM_OBS, "critic_steps": "32"},
 }
 
 
