@@ -121,8 +121,9 @@ ABLATION_PUBLISHED = {
     "0.37 and step 200 0.13, the evaluation weighs all 1000 steps alike), and `norm_obs` with eight actors sharing the "
     "critic (`norm_obs-actors8`, biased upward as `norm_obs-actors4`), and `norm_obs` with parameter noise 0.2 instead "
     "of 0.1 (`norm_obs-noise0.2`: standardised inputs shrink what the same weight noise changes), and `norm_obs` "
-    "with 32 critic steps per rollout instead of 16 (`norm_obs-critic32`, the actor's 5 unchanged). A variant "
-    "without a row below was not run.",
+    "with 32 critic steps per rollout instead of 16 (`norm_obs-critic32`, the actor's 5 unchanged), and `norm_obs` "
+    "with both learning rates decayed linearly to 0 from Table 6's 3e-5 (actor) and 2e-4 (critic) "
+    "(`norm_obs-lin_lr_both`, the decays that steadied Pendulum). A variant without a row below was not run.",
     "ablation-embeddings": "Thesis 4.3, Figure 8 (Pendulum-v0, 10 runs of 10M steps each): State PCAC with the flat "
     "parameter vector (`flat`), the neuron embedding (`neuron`, 512 dimensions) and fingerprinting (`fingerprint`, 512 "
     "learned probes), each at the hyperparameters the thesis optimised for it (Table 5; fingerprint: Table 1 with a 2M "

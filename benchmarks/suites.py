@@ -159,8 +159,18 @@ HALFCHEETAH_CHANGES = {
     # at 887k steps: every evaluation below 0, from -299 to -512, and the exploration rollouts' mean return about -130)
     "norm_obs-noise0.2": {**HALFCHEETAH_NORM_OBS, "noise_std": "0.2"},
     # Near a plateau the actor and its neighbours differ little in return, and 16 classifier steps of 32 pairs per
-    # rollout may not rank them finely enough to climb on: twice the critic steps, the actor's unchanged
+    # rollout may not rank them finely enough to climb on: twice the critic steps, the actor's unchanged (about twice
+    # the wall per step; on seed 0 never above 1,746 by 2.55M steps, where the session's deadline stopped it and its
+    # checkpoints were lost with the machine)
     "norm_obs-critic32": {**HALFCHEETAH_NORM_OBS, "critic_steps": "32"},
+    # The seeds swing by thousands between evaluations (seed 0: 1,640 at 600k, -239 at 750k): both of Table 6's
+    # learning rates decayed linearly to 0 over the budget, the change that steadied the comparing variant on
+    # Pendulum (`cmp_ss_pcac-norm_obs-lin_lr_both-2M`)
+    "norm_obs-lin_lr_both": {
+        **HALFCHEETAH_NORM_OBS,
+        "learning_rate": "'lin_3e-5'",
+        "critic_learning_rate": "'lin_2e-4'",
+    },
 }
 
 
