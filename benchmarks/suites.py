@@ -165,7 +165,8 @@ HALFCHEETAH_CHANGES = {
     "norm_obs-critic32": {**HALFCHEETAH_NORM_OBS, "critic_steps": "32"},
     # The seeds swing by thousands between evaluations (seed 0: 1,640 at 600k, -239 at 750k): both of Table 6's
     # learning rates decayed linearly to 0 over the budget, the change that steadied the comparing variant on
-    # Pendulum (`cmp_ss_pcac-norm_obs-lin_lr_both-2M`)
+    # Pendulum (`cmp_ss_pcac-norm_obs-lin_lr_both-2M`; on seed 0 steadier early, then held between 1,115 and 1,987
+    # from 450k to 2.55M, where the session's end stopped it: worse than `norm_obs`)
     "norm_obs-lin_lr_both": {
         **HALFCHEETAH_NORM_OBS,
         "learning_rate": "'lin_3e-5'",
