@@ -298,6 +298,11 @@ SUITES: dict[str, list[Spec]] = {
     "ablation-halfcheetah": [
         Spec(HALFCHEETAH, "cmp_ss_pcac", 3_000_000, seeds=3),
         *(Spec(HALFCHEETAH, "cmp_ss_pcac", 3_000_000, label=f"cmp_ss_pcac-{name}", params=params, seeds=3) for name, params in HALFCHEETAH_CHANGES.items()),
+        # The thesis's best comparing variant on HalfCheetah (chapter 5.2: the State variant, whose critic also sees
+        # states; here 1833.2 on 2 seeds at 3M against 1121.6 for the Start State one) with the standardisation that
+        # lifted the Start State variant to 2382.2
+        Spec(HALFCHEETAH, "cmp_pcac", 3_000_000, seeds=3),
+        Spec(HALFCHEETAH, "cmp_pcac", 3_000_000, label="cmp_pcac-norm_obs", params=HALFCHEETAH_NORM_OBS, seeds=3),
     ],
     "ablation-embeddings": [
         Spec(PENDULUM, "pcac", 2_000_000, label=f"pcac-{name}-2M", params=params, seeds=3) for name, params in TABLE5_EMBEDDINGS.items()
