@@ -125,7 +125,8 @@ ABLATION_PUBLISHED = {
     "with both learning rates decayed linearly to 0 from Table 6's 3e-5 (actor) and 2e-4 (critic) "
     "(`norm_obs-lin_lr_both`, the decays that steadied Pendulum), and Comparing State PCAC, the thesis's best "
     "comparing variant on HalfCheetah (chapter 5.2), at its Table 6 settings (`cmp_pcac`, the run of the "
-    "HalfCheetah-v5 table) and with `norm_obs` (`cmp_pcac-norm_obs`). A variant without a row below was not run.",
+    "HalfCheetah-v5 table) and with `norm_obs` (`cmp_pcac-norm_obs`). A variant without a row below has no finished "
+    "run (the README tells of the stopped ones).",
     "ablation-embeddings": "Thesis 4.3, Figure 8 (Pendulum-v0, 10 runs of 10M steps each): State PCAC with the flat "
     "parameter vector (`flat`), the neuron embedding (`neuron`, 512 dimensions) and fingerprinting (`fingerprint`, 512 "
     "learned probes), each at the hyperparameters the thesis optimised for it (Table 5; fingerprint: Table 1 with a 2M "
