@@ -123,7 +123,10 @@ ABLATION_PUBLISHED = {
     "of 0.1 (`norm_obs-noise0.2`: standardised inputs shrink what the same weight noise changes), and `norm_obs` "
     "with 32 critic steps per rollout instead of 16 (`norm_obs-critic32`, the actor's 5 unchanged), and `norm_obs` "
     "with both learning rates decayed linearly to 0 from Table 6's 3e-5 (actor) and 2e-4 (critic) "
-    "(`norm_obs-lin_lr_both`, the decays that steadied Pendulum), and Comparing State PCAC, the thesis's best "
+    "(`norm_obs-lin_lr_both`, the decays that steadied Pendulum), and `norm_obs` with a buffer of the last 200 "
+    "policies instead of 1000 (`norm_obs-buffer200`: over 1000 rollouts the actor drifts further than the parameter "
+    "noise, over 200 it stays within it, so that the compared policies are perturbations of the actor), and "
+    "Comparing State PCAC, the thesis's best "
     "comparing variant on HalfCheetah (chapter 5.2), at its Table 6 settings (`cmp_pcac`, the run of the "
     "HalfCheetah-v5 table) and with `norm_obs` (`cmp_pcac-norm_obs`). A variant without a row below has no finished "
     "run (the README tells of the stopped ones).",

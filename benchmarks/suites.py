@@ -172,6 +172,11 @@ HALFCHEETAH_CHANGES = {
         "learning_rate": "'lin_3e-5'",
         "critic_learning_rate": "'lin_2e-4'",
     },
+    # The actor moves about 5 x 3e-5 per weight each rollout (5 Adam steps), so over the 1,000 rollouts of Table 6's
+    # buffer it drifts up to 0.15, more than the parameter noise 0.1: the classifier spends itself ranking old
+    # policies below new ones, which gives the actor no direction. The last 200 policies lie within about 0.03 of the
+    # actor, so that they are its perturbations and the comparisons estimate its local improvement
+    "norm_obs-buffer200": {**HALFCHEETAH_NORM_OBS, "buffer_size": "200"},
 }
 
 
