@@ -126,10 +126,9 @@ ABLATION_PUBLISHED = {
     "(`norm_obs-lin_lr_both`, the decays that steadied Pendulum), and `norm_obs` with a buffer of the last 200 "
     "policies instead of 1000 (`norm_obs-buffer200`: over 1000 rollouts the actor drifts further than the parameter "
     "noise, over 200 it stays within it, so that the compared policies are perturbations of the actor), and "
-    "Comparing State PCAC, the thesis's best "
-    "comparing variant on HalfCheetah (chapter 5.2), at its Table 6 settings (`cmp_pcac`, the run of the "
-    "HalfCheetah-v5 table) and with `norm_obs` (`cmp_pcac-norm_obs`). A variant without a row below has no finished "
-    "run (the README tells of the stopped ones).",
+    "Comparing State PCAC, the thesis's best comparing variant on HalfCheetah (chapter 5.2), at its Table 6 settings "
+    "(`cmp_pcac`, the run of the HalfCheetah-v5 table) and with `norm_obs` (`cmp_pcac-norm_obs`). A variant without a "
+    "row below has no finished run (the README tells of the stopped ones).",
     "ablation-embeddings": "Thesis 4.3, Figure 8 (Pendulum-v0, 10 runs of 10M steps each): State PCAC with the flat "
     "parameter vector (`flat`), the neuron embedding (`neuron`, 512 dimensions) and fingerprinting (`fingerprint`, 512 "
     "learned probes), each at the hyperparameters the thesis optimised for it (Table 5; fingerprint: Table 1 with a 2M "

@@ -173,10 +173,10 @@ HALFCHEETAH_CHANGES = {
         "critic_learning_rate": "'lin_2e-4'",
     },
     # The actor moves about 5 x 3e-5 per weight each rollout (5 Adam steps), so over the 1,000 rollouts of Table 6's
-    # buffer it drifts up to 0.15, more than the parameter noise 0.1: the classifier spends itself ranking old
+    # buffer it drifts up to 0.15, more than the parameter noise 0.1, and the classifier may spend itself ranking old
     # policies below new ones, which gives the actor no direction. The last 200 policies lie within about 0.03 of the
     # actor, so that they are its perturbations and the comparisons estimate its local improvement (worse on seeds 0
-    # and 1: 2,202 and 881 at 3M, swinging by more than 1,500 between evaluations from 1.5M on)
+    # and 1: 2,202 and 881 at 3M, each ranging over more than 1,600 from 1.5M on)
     "norm_obs-buffer200": {**HALFCHEETAH_NORM_OBS, "buffer_size": "200"},
 }
 
