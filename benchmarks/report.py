@@ -126,6 +126,8 @@ ABLATION_PUBLISHED = {
     "(`norm_obs-lin_lr_both`, the decays that steadied Pendulum), and `norm_obs` with a buffer of the last 200 "
     "policies instead of 1000 (`norm_obs-buffer200`: over 1000 rollouts the actor drifts further than the parameter "
     "noise, over 200 it stays within it, so that the compared policies are perturbations of the actor), and "
+    "`norm_obs` with the last 3000 policies (`norm_obs-buffer3000`: if the older policies steady the ranking, more of "
+    "them should steady it further), and "
     "Comparing State PCAC, the thesis's best comparing variant on HalfCheetah (chapter 5.2), at its Table 6 settings "
     "(`cmp_pcac`, the run of the HalfCheetah-v5 table) and with `norm_obs` (`cmp_pcac-norm_obs`). A variant without a "
     "row below has no finished run (the README tells of the stopped ones).",
