@@ -179,7 +179,8 @@ HALFCHEETAH_CHANGES = {
     # and 1: 2,202 and 881 at 3M, each ranging over more than 1,600 from 1.5M on)
     "norm_obs-buffer200": {**HALFCHEETAH_NORM_OBS, "buffer_size": "200"},
     # With the last 200 policies both seeds ranged more widely than with 1000, as if the older policies steadied
-    # the classifier's ranking rather than wasted it: the last 3000 (of the run's 10,000 rollouts) to test that
+    # the classifier's ranking rather than wasted it: the last 3000 (of the run's 10,000 rollouts) to test that (worse
+    # on seeds 0 and 1 as well: 648 and 1,667 at 3M, never above 2,229)
     "norm_obs-buffer3000": {**HALFCHEETAH_NORM_OBS, "buffer_size": "3000"},
 }
 
