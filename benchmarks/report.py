@@ -127,7 +127,9 @@ ABLATION_PUBLISHED = {
     "policies instead of 1000 (`norm_obs-buffer200`: over 1000 rollouts the actor drifts further than the parameter "
     "noise, over 200 it stays within it, so that the compared policies are perturbations of the actor), and "
     "`norm_obs` with the last 3000 policies (`norm_obs-buffer3000`: if the older policies steady the ranking, more of "
-    "them should steady it further), and "
+    "them should steady it further), and `norm_obs` with the margin of thesis equation 14 (`norm_obs-margin5`: a "
+    "win needs a lead of more than 5.0 in discounted start-state return, the share of HalfCheetah's span of returns "
+    "that the Pendulum ablation's 10.0 is of Pendulum's), and "
     "Comparing State PCAC, the thesis's best comparing variant on HalfCheetah (chapter 5.2), at its Table 6 settings "
     "(`cmp_pcac`, the run of the HalfCheetah-v5 table) and with `norm_obs` (`cmp_pcac-norm_obs`). A variant without a "
     "row below has no finished run (the README tells of the stopped ones).",

@@ -182,6 +182,11 @@ HALFCHEETAH_CHANGES = {
     # the classifier's ranking rather than wasted it: the last 3000 (of the run's 10,000 rollouts) to test that (worse
     # on seeds 0 and 1 as well: 648 and 1,667 at 3M, never above 2,229)
     "norm_obs-buffer3000": {**HALFCHEETAH_NORM_OBS, "buffer_size": "3000"},
+    # The margin of thesis equation 14, the best single change of the Pendulum comparing ablation at 1M, scaled to
+    # HalfCheetah: the discounted start-state returns of the exploration rollouts span about 280 (the 5th to 95th
+    # percentile of the 300-step returns, about -140 to 740, times 0.32 for the discount), so 5.0 is the share of that
+    # span which 10.0 is of Pendulum's (about 650); pairs closer than it no longer teach the classifier a ranking
+    "norm_obs-margin5": {**HALFCHEETAH_NORM_OBS, "margin": "5.0"},
 }
 
 
