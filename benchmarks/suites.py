@@ -186,6 +186,7 @@ HALFCHEETAH_CHANGES = {
     # HalfCheetah: the discounted start-state returns of the exploration rollouts span about 280 (the 5th to 95th
     # percentile of the 300-step returns, about -140 to 740, times 0.32 for the discount), so 5.0 is the share of that
     # span which 10.0 is of Pendulum's (about 650); pairs closer than it no longer teach the classifier a ranking
+    # (worse on seed 0: steadier than `norm_obs` to 1.2M, 2,239 at 1.05M, then never above 2,373, and 736 at 3M)
     "norm_obs-margin5": {**HALFCHEETAH_NORM_OBS, "margin": "5.0"},
 }
 
