@@ -129,7 +129,10 @@ ABLATION_PUBLISHED = {
     "`norm_obs` with the last 3000 policies (`norm_obs-buffer3000`: if the older policies steady the ranking, more of "
     "them should steady it further), and `norm_obs` with the margin of thesis equation 14 (`norm_obs-margin5`: a "
     "win needs a lead of more than 5.0 in discounted start-state return, the share of HalfCheetah's span of returns "
-    "that the Pendulum ablation's 10.0 is of Pendulum's), and "
+    "that the Pendulum ablation's 10.0 is of Pendulum's), and `norm_obs` with `episodes1000-gamma1` "
+    "(`norm_obs-episodes1000-gamma1`: the final policies turn over, often past step 300, which 300-step rollouts "
+    "never see), and `norm_obs` with the antisymmetric pair critic (`norm_obs-symmetric`, f(a, b) = 1 - f(b, a) by "
+    "construction, which steadied the comparing variant on Pendulum at 1M), and "
     "Comparing State PCAC, the thesis's best comparing variant on HalfCheetah (chapter 5.2), at its Table 6 settings "
     "(`cmp_pcac`, the run of the HalfCheetah-v5 table) and with `norm_obs` (`cmp_pcac-norm_obs`). A variant without a "
     "row below has no finished run (the README tells of the stopped ones).",

@@ -188,6 +188,14 @@ HALFCHEETAH_CHANGES = {
     # span which 10.0 is of Pendulum's (about 650); pairs closer than it no longer teach the classifier a ranking
     # (worse on seed 0: steadier than `norm_obs` to 1.2M, 2,239 at 1.05M, then never above 2,373, and 736 at 3M)
     "norm_obs-margin5": {**HALFCHEETAH_NORM_OBS, "margin": "5.0"},
+    # The final policies of most `norm_obs` changes turn over in many evaluation episodes, often past step 300, which
+    # the 300-step training rollouts never see: `episodes1000-gamma1` (the full 1000 steps, undiscounted, critic and
+    # actor steps scaled by 1000 / 300) on the standardised observations, so that the ranked return is the evaluated one
+    "norm_obs-episodes1000-gamma1": {**HALFCHEETAH_NORM_OBS, **FULL_UNDISCOUNTED_EPISODES},
+    # The antisymmetric pair critic, f(a, b) = 1 - f(b, a) by construction, which steadied the comparing variant on
+    # Pendulum at 1M (-266.7 +/- 69.8 on 3 seeds against -294.0 +/- 224.3): a consistent ranking of the two orders of a
+    # pair, against the swings between evaluations of the `norm_obs` changes
+    "norm_obs-symmetric": {**HALFCHEETAH_NORM_OBS, "symmetric": "True"},
 }
 
 
