@@ -191,10 +191,12 @@ HALFCHEETAH_CHANGES = {
     # The final policies of most `norm_obs` changes turn over in many evaluation episodes, often past step 300, which
     # the 300-step training rollouts never see: `episodes1000-gamma1` (the full 1000 steps, undiscounted, critic and
     # actor steps scaled by 1000 / 300) on the standardised observations, so that the ranked return is the evaluated one
+    # (worse on seed 0: steady and never turning over, but slow to climb, 1,891 at 3M)
     "norm_obs-episodes1000-gamma1": {**HALFCHEETAH_NORM_OBS, **FULL_UNDISCOUNTED_EPISODES},
     # The antisymmetric pair critic, f(a, b) = 1 - f(b, a) by construction, which steadied the comparing variant on
     # Pendulum at 1M (-266.7 +/- 69.8 on 3 seeds against -294.0 +/- 224.3): a consistent ranking of the two orders of a
-    # pair, against the swings between evaluations of the `norm_obs` changes
+    # pair, against the swings between evaluations of the `norm_obs` changes (worse on seed 0: between 333 and 2,494
+    # from 1.5M on, 2,036 at 3M)
     "norm_obs-symmetric": {**HALFCHEETAH_NORM_OBS, "symmetric": "True"},
 }
 
