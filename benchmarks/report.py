@@ -132,7 +132,8 @@ ABLATION_PUBLISHED = {
     "that the Pendulum ablation's 10.0 is of Pendulum's), and `norm_obs` with `episodes1000-gamma1` "
     "(`norm_obs-episodes1000-gamma1`: the final policies turn over, often past step 300, which 300-step rollouts "
     "never see), and `norm_obs` with the antisymmetric pair critic (`norm_obs-symmetric`, f(a, b) = 1 - f(b, a) by "
-    "construction, which steadied the comparing variant on Pendulum at 1M), and "
+    "construction, which steadied the comparing variant on Pendulum at 1M), and `norm_obs-episodes1000-gamma1` with "
+    "four actors sharing the critic (`norm_obs-episodes1000-gamma1-actors4`, biased upward as `norm_obs-actors4`), and "
     "Comparing State PCAC, the thesis's best comparing variant on HalfCheetah (chapter 5.2), at its Table 6 settings "
     "(`cmp_pcac`, the run of the HalfCheetah-v5 table) and with `norm_obs` (`cmp_pcac-norm_obs`). A variant without a "
     "row below has no finished run (the README tells of the stopped ones).",

@@ -198,6 +198,10 @@ HALFCHEETAH_CHANGES = {
     # pair, against the swings between evaluations of the `norm_obs` changes (worse on seed 0: between 333 and 2,494
     # from 1.5M on, 2,036 at 3M)
     "norm_obs-symmetric": {**HALFCHEETAH_NORM_OBS, "symmetric": "True"},
+    # `norm_obs-episodes1000-gamma1` never turned over and held each evaluation within a narrow band, but climbed
+    # slowly; four actors lifted two of three `norm_obs` seeds by keeping the best of four gaits: the two together,
+    # for a run that keeps the best of four gaits that do not turn over
+    "norm_obs-episodes1000-gamma1-actors4": {**HALFCHEETAH_NORM_OBS, **FULL_UNDISCOUNTED_EPISODES, "n_actors": "4"},
 }
 
 
