@@ -200,7 +200,8 @@ HALFCHEETAH_CHANGES = {
     "norm_obs-symmetric": {**HALFCHEETAH_NORM_OBS, "symmetric": "True"},
     # `norm_obs-episodes1000-gamma1` never turned over and held each evaluation within a narrow band, but climbed
     # slowly; four actors lifted two of three `norm_obs` seeds by keeping the best of four gaits: the two together,
-    # for a run that keeps the best of four gaits that do not turn over
+    # for a run that keeps the best of four gaits that do not turn over (worse on seeds 0 and 1: steady, never
+    # turning over, but 1,897 and 1,606 at 3M, and about 6,550 s of training for 3M)
     "norm_obs-episodes1000-gamma1-actors4": {**HALFCHEETAH_NORM_OBS, **FULL_UNDISCOUNTED_EPISODES, "n_actors": "4"},
 }
 
