@@ -32,6 +32,7 @@ import numpy as np
 from benchmarks.results_csv import append_rows, finished_keys
 from benchmarks.run import LOGS, RESULTS, read_csv
 from benchmarks.suites import HALFCHEETAH, PENDULUM, find_spec
+from benchmarks.turnover import TURNOVER_PITCH, check_halfcheetah, torso_pitch
 
 SELECTION_EPISODES = 10
 COLUMNS = ["env", "algo", "seed", "env_steps", "episodes", "eval_seed", "eval_mean", "eval_std", "eval_p10", "eval_min", "date"]
@@ -77,7 +78,7 @@ class PendulumAngles(gym.Wrapper):
 
 class HalfCheetahFlips(gym.Wrapper):
     """
-    Record, for every HalfCheetah episode, the largest absolute torso pitch (observation[1], radians from level)
+    Record, for every HalfCheetah episode, the largest absolute torso pitch (:func:`~benchmarks.turnover.torso_pitch`)
     and the first step at which it passed pi/2 (-1: never). A cheetah past pi/2 has turned over: HalfCheetah does
     not end the episode, and what the rest of it earns depends on whether the policy learnt to run on its back.
 
@@ -85,6 +86,7 @@ class HalfCheetahFlips(gym.Wrapper):
     """
 
     def __init__(self, env: gym.Env) -> None:
+        check_halfcheetah(env)
         super().__init__(env)
         self.episodes: list[dict[str, float]] = []
         self._steps = 0
@@ -92,15 +94,15 @@ class HalfCheetahFlips(gym.Wrapper):
     def reset(self, **kwargs: Any) -> tuple[np.ndarray, dict[str, Any]]:
         observation, info = self.env.reset(**kwargs)
         self._steps = 0
-        self.episodes.append(dict(max_abs_torso_angle=abs(float(observation[1])), flip_step=-1))
+        self.episodes.append(dict(max_abs_torso_angle=torso_pitch(self.env), flip_step=-1))
         return observation, info
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, SupportsFloat, bool, bool, dict[str, Any]]:
         observation, reward, terminated, truncated, info = self.env.step(action)
         self._steps += 1
-        episode, pitch = self.episodes[-1], abs(float(observation[1]))
+        episode, pitch = self.episodes[-1], torso_pitch(self.env)
         episode["max_abs_torso_angle"] = max(episode["max_abs_torso_angle"], pitch)
-        if pitch > np.pi / 2 and episode["flip_step"] < 0:
+        if pitch > TURNOVER_PITCH and episode["flip_step"] < 0:
             episode["flip_step"] = self._steps
         return observation, reward, terminated, truncated, info
 

@@ -124,6 +124,8 @@ NORMALIZED_LINEAR_ACTOR_LR = {**NORMALIZED, **LINEAR_ACTOR_LR}
 # undiscounted start-state returns, so that the compared return is the evaluated one (at gamma 0.99 the steps past
 # 300 would weigh less than 0.05)
 FULL_UNDISCOUNTED_EPISODES = {"env_kwargs": "dict()", "critic_steps": "53", "actor_steps": "17", "gamma": "1.0"}
+# Training episodes that end once the cheetah has turned over (the evaluation env is not wrapped)
+END_ON_TURNOVER = {"train_env_wrapper": "'benchmarks.turnover.EndOnTurnover'"}
 # Observations standardised by VecNormalize for policy and critic, which helped the comparing variant on Pendulum
 HALFCHEETAH_NORM_OBS = {"normalize": NORMALIZED["normalize"]}
 # The norm_obs runs plateau from about 1.5M steps on. Parameter noise 0.1 is twice the spread of the actor's
@@ -203,6 +205,10 @@ HALFCHEETAH_CHANGES = {
     # for a run that keeps the best of four gaits that do not turn over (worse on seeds 0 and 1: steady, never
     # turning over, but 1,897 and 1,606 at 3M, and about 6,550 s of training for 3M)
     "norm_obs-episodes1000-gamma1-actors4": {**HALFCHEETAH_NORM_OBS, **FULL_UNDISCOUNTED_EPISODES, "n_actors": "4"},
+    # The full rollouts cured the turning over but at a third of the exploration policies per env step: the 300-step
+    # rollouts instead, ended once the cheetah turns over (a training-only wrapper; the evaluation is unchanged), so
+    # that the critic ranks a policy that turns over within its rollout by the steps it kept upright
+    "norm_obs-turnover_end": {**HALFCHEETAH_NORM_OBS, **END_ON_TURNOVER},
 }
 
 

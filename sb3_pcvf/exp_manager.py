@@ -9,6 +9,10 @@ rl-zoo3's ``ExperimentManager`` with the defaults of the sb3-pcvf front ends.
   cuts training episodes only; unless ``--eval-env-kwargs`` is given, the evaluation env gets the
   same ``env_kwargs`` with ``max_episode_steps=None``, the registered episode length (thesis 3.1:
   HalfCheetah trains on 300 steps and is evaluated on 1000).
+- **Training-only wrappers**: ``train_env_wrapper`` (yml or ``-params``, in the format of the zoo's
+  ``env_wrapper``) wraps the training envs only, outside the zoo's ``env_wrapper``; the evaluation env
+  is left as it is, so the wrapper must keep the observation and action spaces (a wrapper that ends
+  training episodes early, say). Episodes it ends are missing from the training ``Monitor`` logs.
 - **Optuna storage**: ``-optimize`` (and ``--trial-id``) without ``--storage`` uses the journal
   file ``<log folder>/<key>/<env>_study.log``, and without ``--study-name`` the study ``<key>_<env>``,
   so workers started with the same command share one study. ``--storage`` takes any Optuna RDB URL
@@ -24,16 +28,20 @@ import time
 from pathlib import Path
 from typing import Any, Callable, Optional
 
+import gymnasium as gym
 import optuna
 import yaml
 from rl_zoo3.exp_manager import ExperimentManager
+from rl_zoo3.utils import get_wrapper_class
 from sqlalchemy.exc import SQLAlchemyError
 from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.vec_env import VecEnv
 
 from sb3_pcvf.hyperparams_opt import FOLDED_KEYS, base_hyperparams, fold_hyperparams
 from sb3_pcvf.zoo import PCVF_ALGOS
 
 HYPERPARAMS_DIR = Path(__file__).parent / "hyperparams"
+TRAIN_ENV_WRAPPER = "train_env_wrapper"
 
 
 def resolve_config(algo: str, env_id: str, config: Optional[str]) -> Optional[str]:
@@ -58,6 +66,17 @@ def evaluation_env_kwargs(env_kwargs: dict[str, Any]) -> dict[str, Any]:
     :return: Those of the evaluation env: the same, at the registered episode length
     """
     return {**env_kwargs, "max_episode_steps": None} if "max_episode_steps" in env_kwargs else dict(env_kwargs)
+
+
+def chain_wrappers(
+    inner: Optional[Callable[[gym.Env], gym.Env]], outer: Callable[[gym.Env], gym.Env]
+) -> Callable[[gym.Env], gym.Env]:
+    """
+    :param inner: The wrapper applied first (None: none)
+    :param outer: The wrapper applied around it
+    :return: A wrapper applying both
+    """
+    return outer if inner is None else lambda env: outer(inner(env))
 
 
 def prepare_storage(storage: str, attempts: int = 10) -> None:
@@ -88,6 +107,7 @@ class PCVFExperimentManager(ExperimentManager):
 
     def __init__(self, *args: Any, **kwargs: Any) -> None:
         super().__init__(*args, **kwargs)
+        self.train_env_wrapper: Optional[Callable[[gym.Env], gym.Env]] = None
         self.config = resolve_config(self.algo, self.env_name.gym_id, kwargs.get("config")) or self.config
         if self.optimize_hyperparameters or self.trial_id is not None:
             if self.storage is None:
@@ -99,6 +119,8 @@ class PCVFExperimentManager(ExperimentManager):
         self, hyperparams: dict[str, Any]
     ) -> tuple[dict[str, Any], Optional[Callable], list[BaseCallback], Optional[Callable]]:
         hyperparams, env_wrapper, callbacks, vec_env_wrapper = super()._preprocess_hyperparams(hyperparams)
+        self.train_env_wrapper = get_wrapper_class(hyperparams, TRAIN_ENV_WRAPPER)
+        hyperparams.pop(TRAIN_ENV_WRAPPER, None)
         folded = {name: hyperparams.pop(name) for name in FOLDED_KEYS if name in hyperparams}
         hyperparams.update(fold_hyperparams(hyperparams, folded))
         if isinstance(hyperparams.get("critic_learning_rate"), str):
@@ -107,6 +129,16 @@ class PCVFExperimentManager(ExperimentManager):
         if self._eval_env_kwargs_args is None:
             self.eval_env_kwargs = evaluation_env_kwargs(self.env_kwargs)
         return hyperparams, env_wrapper, callbacks, vec_env_wrapper
+
+    def create_envs(self, n_envs: int, eval_env: bool = False, no_log: bool = False) -> VecEnv:
+        if eval_env or self.train_env_wrapper is None:
+            return super().create_envs(n_envs, eval_env, no_log)
+        env_wrapper = self.env_wrapper
+        self.env_wrapper = chain_wrappers(env_wrapper, self.train_env_wrapper)
+        try:
+            return super().create_envs(n_envs, eval_env, no_log)
+        finally:
+            self.env_wrapper = env_wrapper
 
     def hyperparameters_optimization(self) -> None:
         if self.storage is not None and not self.storage.endswith(".log"):
