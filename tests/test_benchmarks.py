@@ -204,6 +204,10 @@ def test_every_ablation_change_reaches_the_model(tmp_path, monkeypatch, spec):
             # Training on the registered episode length instead of the yml's cut
             assert manager.env_kwargs == value == {} and manager.eval_env_kwargs == {}
             assert model.get_env().envs[0].spec.max_episode_steps == 1000
+        elif name == "train_env_wrapper":
+            # Around the training env only
+            assert type(model.get_env().envs[0]).__name__ == value.rsplit(".", 1)[-1]
+            assert type(manager.create_envs(1, eval_env=True).envs[0]).__name__ != value.rsplit(".", 1)[-1]
         elif name in ("normalize", "env_wrapper"):
             assert manager.normalize if name == "normalize" else manager.env_wrapper is not None
         else:
