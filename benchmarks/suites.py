@@ -207,7 +207,8 @@ HALFCHEETAH_CHANGES = {
     "norm_obs-episodes1000-gamma1-actors4": {**HALFCHEETAH_NORM_OBS, **FULL_UNDISCOUNTED_EPISODES, "n_actors": "4"},
     # The full rollouts cured the turning over but at a third of the exploration policies per env step: the 300-step
     # rollouts instead, ended once the cheetah turns over (a training-only wrapper; the evaluation is unchanged), so
-    # that the critic ranks a policy that turns over within its rollout by the steps it kept upright
+    # that the critic ranks a policy that turns over within its rollout by the steps it kept upright (worse on seed 0:
+    # 1,656 at 3M, and its final policy turns over in 38 of 100 re-evaluation episodes, against 5 with `norm_obs`)
     "norm_obs-turnover_end": {**HALFCHEETAH_NORM_OBS, **END_ON_TURNOVER},
 }
 
