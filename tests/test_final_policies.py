@@ -22,7 +22,6 @@ from benchmarks.final_policies import (  # noqa: E402
     COLUMNS,
     EPISODE_COLUMNS,
     SELECTION_EPISODES,
-    HalfCheetahFlips,
     PendulumAngles,
     evaluate_saved,
     final_policy_rows,
@@ -164,28 +163,6 @@ def test_pendulum_angles_record_the_start_state_and_a_fall():
     assert episode["max_abs_angle"] > np.pi / 2
     env.reset(seed=0)
     assert len(env.episodes) == seed + 2
-
-
-def test_halfcheetah_flips_record_when_the_cheetah_turns_over():
-    env = HalfCheetahFlips(gym.make("HalfCheetah-v5"))
-    env.reset(seed=0)
-    episode = env.episodes[-1]
-    assert episode["flip_step"] == -1 and episode["max_abs_torso_angle"] < 0.2
-    for _ in range(3):
-        env.step(np.zeros(6, dtype=np.float32))
-    assert episode["flip_step"] == -1
-    # Pitch the torso past pi/2 (qpos[2] is the root's rotation about y, observation[1])
-    simulation = env.unwrapped
-    qpos, qvel = simulation.data.qpos.copy(), simulation.data.qvel.copy()
-    qpos[2] = 2.5
-    simulation.set_state(qpos, qvel)
-    observation, *_ = env.step(np.zeros(6, dtype=np.float32))
-    assert episode["flip_step"] == 4 and episode["max_abs_torso_angle"] == pytest.approx(abs(observation[1]))
-    assert episode["max_abs_torso_angle"] > np.pi / 2
-    env.step(np.zeros(6, dtype=np.float32))
-    assert episode["flip_step"] == 4
-    env.reset(seed=1)
-    assert len(env.episodes) == 2 and env.episodes[-1]["flip_step"] == -1
 
 
 def test_halfcheetah_episodes_are_recorded_by_the_re_evaluation(tmp_path):

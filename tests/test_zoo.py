@@ -8,14 +8,17 @@ import subprocess
 import sys
 from pathlib import Path
 
+import gymnasium as gym
 import numpy as np
 import pytest
 import yaml
+from stable_baselines3.common.env_util import is_wrapped
 
 rl_zoo3 = pytest.importorskip("rl_zoo3", reason="the zoo extra is not installed: pip install -e .[zoo]")
 import optuna  # noqa: E402
 from rl_zoo3.utils import ALGOS  # noqa: E402
 
+from benchmarks.turnover import EndOnTurnover  # noqa: E402
 from sb3_pcvf.enjoy import enjoy  # noqa: E402
 from sb3_pcvf.exp_manager import HYPERPARAMS_DIR, PCVFExperimentManager, resolve_config  # noqa: E402
 from sb3_pcvf.hyperparams_opt import base_hyperparams, convert_pcvf_params, fold_hyperparams, sampler_for  # noqa: E402
@@ -336,3 +339,29 @@ def test_every_yml_file_ships_in_the_package():
     shipped = {path for pattern in patterns for path in package.glob(pattern)}
     assert set(HYPERPARAMS_DIR.rglob("*.yml")) <= shipped
     assert {f"{key}.yml" for key in PCVF_ALGOS} | {f"{algo}.yml" for algo in BASELINES} <= {path.name for path in shipped}
+
+
+TRAIN_ENV_WRAPPER = {"train_env_wrapper": "benchmarks.turnover.EndOnTurnover"}
+
+
+def test_train_env_wrapper_wraps_the_training_envs_only(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # MuJoCo may write its log here
+    hyperparams = {**TRAIN_ENV_WRAPPER, "env_wrapper": "gymnasium.wrappers.RecordEpisodeStatistics"}
+    manager = make_manager("cmp_ss_pcac", "HalfCheetah-v5", tmp_path, hyperparams=hyperparams)
+    model, _ = manager.setup_experiment()
+    # Not handed to the algorithm
+    assert "train_env_wrapper" not in manager._hyperparams
+    train_env = model.get_env().envs[0]
+    assert is_wrapped(train_env, EndOnTurnover) and is_wrapped(train_env, gym.wrappers.RecordEpisodeStatistics)
+    # The zoo's env_wrapper inside, the training-only one around it
+    assert isinstance(train_env, EndOnTurnover) and train_env.spec.max_episode_steps == 300
+    eval_env = manager.create_envs(1, eval_env=True).envs[0]
+    assert not is_wrapped(eval_env, EndOnTurnover) and is_wrapped(eval_env, gym.wrappers.RecordEpisodeStatistics)
+    assert eval_env.spec.max_episode_steps == 1000
+    assert is_wrapped(manager.create_envs(1, no_log=True).envs[0], EndOnTurnover)
+
+
+def test_train_env_wrapper_on_the_wrong_env_is_a_clear_error(tmp_path):
+    manager = make_manager("cmp_ss_pcac", "Pendulum-v1", tmp_path, hyperparams=TRAIN_ENV_WRAPPER)
+    with pytest.raises(ValueError, match="HalfCheetah env, got PendulumEnv"):
+        manager.setup_experiment()
