@@ -210,10 +210,11 @@ HALFCHEETAH_CHANGES = {
     # that the critic ranks a policy that turns over within its rollout by the steps it kept upright (worse on seed 0:
     # 1,656 at 3M, and its final policy turns over in 38 of 100 re-evaluation episodes, against 5 with `norm_obs`)
     "norm_obs-turnover_end": {**HALFCHEETAH_NORM_OBS, **END_ON_TURNOVER},
-    # ARS, the strongest HalfCheetah figure beside the thesis's (4,815 after 12M), searches a linear policy on
+    # ARS, the issue's zero-order baseline (4,815 after 12M in the zoo's benchmark), searches a linear policy on
     # standardised observations: the actor 17-6 (tanh of one linear layer, 108 parameters) instead of Table 6's
     # 17-128-128-6 (19,590 parameters), so that the critic ranks policies in a space 180 times smaller, and each probe
-    # state's action is the tanh of a linear function of the parameters; the rest as `norm_obs`
+    # state's action is the tanh of a linear function of the parameters; the rest as `norm_obs` (3,810, 1,895,
+    # 2,522 and 261 at 3M on 4 seeds: better than `norm_obs` on seeds 0 and 2, fast gaits that turn over on three)
     "norm_obs-linear": {**HALFCHEETAH_NORM_OBS, "policy_kwargs": "dict(net_arch=dict(pi=[], vf=[1024, 1024, 1024]))"},
 }
 
