@@ -126,8 +126,12 @@ NORMALIZED_LINEAR_ACTOR_LR = {**NORMALIZED, **LINEAR_ACTOR_LR}
 FULL_UNDISCOUNTED_EPISODES = {"env_kwargs": "dict()", "critic_steps": "53", "actor_steps": "17", "gamma": "1.0"}
 # Training episodes that end once the cheetah has turned over (the evaluation env is not wrapped)
 END_ON_TURNOVER = {"train_env_wrapper": "'benchmarks.turnover.EndOnTurnover'"}
+# The same with a penalty on the reward of the step that turns the cheetah over
+TURNOVER_PENALTY = {"train_env_wrapper": "{'benchmarks.turnover.EndOnTurnover': dict(penalty=3000.0)}"}
 # Observations standardised by VecNormalize for policy and critic, which helped the comparing variant on Pendulum
 HALFCHEETAH_NORM_OBS = {"normalize": NORMALIZED["normalize"]}
+# A linear actor, 17-6 (the tanh of one linear layer), with Table 6's critic
+LINEAR_HALFCHEETAH_ACTOR = {"policy_kwargs": "dict(net_arch=dict(pi=[], vf=[1024, 1024, 1024]))"}
 # The norm_obs runs plateau from about 1.5M steps on. Parameter noise 0.1 is twice the spread of the actor's
 # initial hidden weights (uniform in +-1/sqrt(128), std 0.05), and with epsilon 0 the actor itself is never rolled out,
 # so the critic ranks only policies far from the one it improves: noise scales drawn log-uniformly from [0.01, 0.1]
@@ -215,7 +219,15 @@ HALFCHEETAH_CHANGES = {
     # 17-128-128-6 (19,590 parameters), so that the critic ranks policies in a space 180 times smaller, and each probe
     # state's action is the tanh of a linear function of the parameters; the rest as `norm_obs` (3,810, 1,895,
     # 2,522 and 261 at 3M on 4 seeds: better than `norm_obs` on seeds 0 and 2, fast gaits that turn over on three)
-    "norm_obs-linear": {**HALFCHEETAH_NORM_OBS, "policy_kwargs": "dict(net_arch=dict(pi=[], vf=[1024, 1024, 1024]))"},
+    "norm_obs-linear": {**HALFCHEETAH_NORM_OBS, **LINEAR_HALFCHEETAH_ACTOR},
+    # The linear actor's gaits earn about 4 per step upright, but its final policies turn over in 1 to 100 of 100
+    # episodes, most of them before step 300 (median steps 136 to 297), so within the training rollouts, where the
+    # discounted start-state return barely feels it (a turned-over cheetah earns about 0 per step, and at gamma 0.99
+    # step 250 weighs 0.08). With `norm_obs-turnover_end` ending the episode alone even made turnovers cheaper.
+    # So the training episodes end on turning over with a penalty of 3,000, about what the rest of a 1,000-step
+    # evaluation earns upright at 4 per step from step 250: weighed 0.05 to 0.08 at steps 250 to 300, it is still
+    # larger than the start-state returns of most compared policies differ by, so a policy that turns over loses
+    "norm_obs-linear-turnover_penalty": {**HALFCHEETAH_NORM_OBS, **LINEAR_HALFCHEETAH_ACTOR, **TURNOVER_PENALTY},
 }
 
 

@@ -33,16 +33,24 @@ def check_halfcheetah(env: gym.Env) -> None:
 class EndOnTurnover(gym.Wrapper):
     """
     End an episode (``terminated``, no bootstrapping past it) once the torso pitch passes
-    :data:`TURNOVER_PITCH`. HalfCheetah itself never ends an episode, so a turned-over cheetah goes on
-    earning what it can on its back; for training only: the evaluation runs the registered episodes.
+    :data:`TURNOVER_PITCH`, with an optional penalty on that last step's reward. HalfCheetah itself never
+    ends an episode, so a turned-over cheetah goes on earning what it can on its back; for training only:
+    the evaluation runs the registered episodes.
 
     :param env: A HalfCheetah env
+    :param penalty: Subtracted from the reward of the step on which the cheetah turns over (0: the episode
+        only ends, and a turnover costs what the rest of the episode would have earned)
     """
 
-    def __init__(self, env: gym.Env) -> None:
+    def __init__(self, env: gym.Env, penalty: float = 0.0) -> None:
         check_halfcheetah(env)
+        if not np.isfinite(penalty) or penalty < 0:
+            raise ValueError(f"penalty must be a finite number >= 0 (what turning over costs), got {penalty}")
         super().__init__(env)
+        self.penalty = float(penalty)
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, SupportsFloat, bool, bool, dict[str, Any]]:
         observation, reward, terminated, truncated, info = self.env.step(action)
-        return observation, reward, terminated or torso_pitch(self.env) > TURNOVER_PITCH, truncated, info
+        if torso_pitch(self.env) > TURNOVER_PITCH:
+            return observation, float(reward) - self.penalty, True, truncated, info
+        return observation, reward, terminated, truncated, info

@@ -205,9 +205,12 @@ def test_every_ablation_change_reaches_the_model(tmp_path, monkeypatch, spec):
             assert manager.env_kwargs == value == {} and manager.eval_env_kwargs == {}
             assert model.get_env().envs[0].spec.max_episode_steps == 1000
         elif name == "train_env_wrapper":
-            # Around the training env only
-            assert type(model.get_env().envs[0]).__name__ == value.rsplit(".", 1)[-1]
-            assert type(manager.create_envs(1, eval_env=True).envs[0]).__name__ != value.rsplit(".", 1)[-1]
+            # Around the training env only, with its keyword arguments where the zoo's dict form gives them
+            wrapper_path, wrapper_kwargs = next(iter(value.items())) if isinstance(value, dict) else (value, {})
+            wrapped = model.get_env().envs[0]
+            assert type(wrapped).__name__ == wrapper_path.rsplit(".", 1)[-1]
+            assert all(getattr(wrapped, keyword) == argument for keyword, argument in wrapper_kwargs.items())
+            assert type(manager.create_envs(1, eval_env=True).envs[0]).__name__ != wrapper_path.rsplit(".", 1)[-1]
         elif name in ("normalize", "env_wrapper"):
             assert manager.normalize if name == "normalize" else manager.env_wrapper is not None
         else:

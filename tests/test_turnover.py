@@ -32,6 +32,26 @@ def test_episode_ends_once_the_cheetah_turns_over():
     assert terminated and not truncated
 
 
+def test_turnover_penalty_lands_on_the_turning_step_only():
+    plain, penalised = EndOnTurnover(gym.make("HalfCheetah-v5")), EndOnTurnover(gym.make("HalfCheetah-v5"), penalty=3000.0)
+    for env in (plain, penalised):
+        env.reset(seed=0)
+    action = np.full(6, 0.5, dtype=np.float32)
+    for _ in range(3):
+        (*_, plain_reward, _, _, _), (*_, penalised_reward, _, _, _) = plain.step(action), penalised.step(action)
+        assert penalised_reward == plain_reward
+    for env in (plain, penalised):
+        pitch_torso(env, 2.5)
+    (*_, plain_reward, plain_end, _, _), (*_, penalised_reward, penalised_end, _, _) = plain.step(action), penalised.step(action)
+    assert plain_end and penalised_end and penalised_reward == pytest.approx(plain_reward - 3000.0)
+
+
+@pytest.mark.parametrize("penalty", [-1.0, float("nan"), float("inf")])
+def test_turnover_penalty_rejects_what_is_no_cost(penalty):
+    with pytest.raises(ValueError, match="penalty must be a finite number >= 0"):
+        EndOnTurnover(gym.make("HalfCheetah-v5"), penalty=penalty)
+
+
 @pytest.mark.parametrize("wrapper", [EndOnTurnover, HalfCheetahFlips])
 def test_torso_wrappers_reject_other_envs(wrapper):
     with pytest.raises(ValueError, match="torso pitch is that of a HalfCheetah env, got PendulumEnv"):
