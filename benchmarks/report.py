@@ -139,6 +139,7 @@ ABLATION_PUBLISHED = {
     "actor (`norm_obs-linear`: 17-6 instead of 17-128-128-6, the policy class ARS searches on HalfCheetah), and "
     "that with training episodes that end on turning over with a penalty of 3,000 on the reward of that step "
     "(`norm_obs-linear-turnover_penalty`, about what the rest of an evaluation earns upright from step 250), and "
+    "`norm_obs` with that penalty on Table 6's actor (`norm_obs-turnover_penalty`), and "
     "Comparing State PCAC, the thesis's best comparing variant on HalfCheetah (chapter 5.2), at its Table 6 settings "
     "(`cmp_pcac`, the run of the HalfCheetah-v5 table) and with `norm_obs` (`cmp_pcac-norm_obs`). A variant without a "
     "row below has no finished run (the README tells of the stopped ones).",

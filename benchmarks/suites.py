@@ -230,6 +230,9 @@ HALFCHEETAH_CHANGES = {
     # (3,291, 5,155, 3,480 and 4,626 at 3M on 4 seeds, the best HalfCheetah variant; its final policies turn over in
     # 5, 3, 0 and 0 of 100 episodes)
     "norm_obs-linear-turnover_penalty": {**HALFCHEETAH_NORM_OBS, **LINEAR_HALFCHEETAH_ACTOR, **TURNOVER_PENALTY},
+    # The penalty alone, on Table 6's 17-128-128-6 actor: whether it, rather than the linear actor, lifts the
+    # `norm_obs` seeds whose fast gaits turn over
+    "norm_obs-turnover_penalty": {**HALFCHEETAH_NORM_OBS, **TURNOVER_PENALTY},
 }
 
 
