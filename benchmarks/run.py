@@ -19,6 +19,9 @@ run checkpoints itself at evaluations, at most once per ``--checkpoint-interval`
 resumes from its latest checkpoint the next time (the rest of its zoo logs wiped), or from scratch
 when it has none. Results are written only when a run finishes, each file replaced atomically; its
 checkpoints are then deleted. Stopping the runner (Ctrl-C, SIGTERM) stops its training processes.
+
+Each training process runs ``--threads`` torch threads (default 1, what every committed run used;
+:mod:`benchmarks.threads` measures what more buy).
 """
 
 import argparse
@@ -59,6 +62,8 @@ class Run:
     :param max_wall_s: Training-time limit in seconds (None: none)
     :param extra_params: Hyperparameters added to the spec's (``name:value`` strings)
     :param checkpoint_interval_s: Least training time between two checkpoints, in seconds
+    :param threads: Torch threads of the training process (its speed, not what it trains: a run stopped at one
+        thread count resumes at another)
     """
 
     spec: Spec
@@ -69,6 +74,7 @@ class Run:
     max_wall_s: Optional[float] = None
     extra_params: tuple[str, ...] = ()
     checkpoint_interval_s: float = CHECKPOINT_INTERVAL_S
+    threads: int = 1
 
     def command(self, curve: Path, log_folder: Path) -> list[str]:
         """
@@ -83,7 +89,7 @@ class Run:
         command += [
             "--algo", self.spec.key, "--env", self.spec.env, "-n", str(self.budget), "--seed", str(self.seed),
             "--eval-freq", str(self.eval_freq), "--eval-episodes", str(self.eval_episodes),
-            "-f", str(log_folder), "--num-threads", "1",
+            "-f", str(log_folder), "--num-threads", str(self.threads),
         ]  # fmt: skip
         params = [f"{name}:{value}" for name, value in self.spec.params.items()] + list(self.extra_params)
         return command + (["-params", *params] if params else [])
@@ -100,6 +106,16 @@ class Run:
                 if self.max_wall_s is not None and float(row["wall_s"]) >= 0.99 * self.max_wall_s:
                     return True
         return False
+
+
+def without_threads(command: str) -> list[str]:
+    """
+    :param command: A training command, joined by spaces
+    :return: Its words without the thread count, what a checkpoint's command must match to resume from it
+    """
+    words = command.split()
+    at = words.index("--num-threads")
+    return words[:at] + words[at + 2 :]
 
 
 def read_csv(path: Path) -> list[dict[str, str]]:
@@ -199,11 +215,14 @@ class Runner:
         checkpoints = log_folder / "checkpoints"
         curve = log_folder / "curve.csv"
         command = run.command(curve, log_folder)
-        # The checkpoints' run: the same training command (budget, schedule, hyperparameters), interpreter aside
+        # The checkpoints' run: the same training command (budget, schedule, hyperparameters), interpreter and threads aside
         command_file = checkpoints / "command.txt"
         checkpoint = latest_checkpoint(checkpoints)
         resumed = (
-            checkpoint is not None and curve.exists() and command_file.exists() and command_file.read_text() == " ".join(command[1:])
+            checkpoint is not None
+            and curve.exists()
+            and command_file.exists()
+            and without_threads(command_file.read_text()) == without_threads(" ".join(command[1:]))
         )
         kept = {checkpoints, curve, log_folder / "train.log"} if resumed else set()
         for path in log_folder.glob("*"):
@@ -217,7 +236,7 @@ class Runner:
         command_file.write_text(" ".join(command[1:]))
         if resumed:
             print(f"{run.spec.name} seed {run.seed} on {run.spec.env}: resuming at {checkpoint.env_steps} env steps", flush=True)
-        env = {**os.environ, "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1"}
+        env = {**os.environ, "OMP_NUM_THREADS": str(run.threads), "MKL_NUM_THREADS": str(run.threads)}
         with open(log_folder / "train.log", "a" if resumed else "w") as log:
             process = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, cwd=REPO, env=env)
             with self._lock:
@@ -299,7 +318,7 @@ def plan(args: argparse.Namespace, summary_rows: list[dict[str, str]]) -> list[R
             continue
         seeds = args.seeds if args.seeds is not None else range(spec.seeds)
         runs += [
-            Run(spec, seed, budget, eval_freq, args.eval_episodes, max_wall, tuple(args.params), args.checkpoint_interval)
+            Run(spec, seed, budget, eval_freq, args.eval_episodes, max_wall, tuple(args.params), args.checkpoint_interval, args.threads)
             for seed in seeds
         ]
     return runs
@@ -320,6 +339,7 @@ def main() -> None:
         "--checkpoint-interval", type=float, default=CHECKPOINT_INTERVAL_S, help="least training seconds between checkpoints"
     )
     parser.add_argument("--workers", type=int, default=1, choices=range(1, MAX_WORKERS + 1), help="parallel training processes")
+    parser.add_argument("--threads", type=int, default=1, help="torch threads of each training process (the wall-clock depends on it)")
     parser.add_argument("--results", type=Path, default=RESULTS, help="results folder")
     parser.add_argument("--logs", type=Path, default=LOGS, help="folder of the zoo's logs (not committed)")
     parser.add_argument("--dry-run", action="store_true", help="print the commands of the unfinished runs")
@@ -327,6 +347,8 @@ def main() -> None:
     for name in ("timesteps", "n_evals", "eval_freq", "eval_episodes"):
         if getattr(args, name) is not None and getattr(args, name) <= 0:
             parser.error(f"--{name.replace('_', '-')} must be > 0")
+    if not 1 <= args.threads <= (os.cpu_count() or 1):
+        parser.error(f"--threads must be in [1, {os.cpu_count()}] (this machine's cores), got {args.threads}")
     if args.checkpoint_interval < 0:
         parser.error(f"--checkpoint-interval must be >= 0, got {args.checkpoint_interval}")
 

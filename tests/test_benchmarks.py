@@ -22,7 +22,7 @@ from stable_baselines3.common.save_util import load_from_pkl  # noqa: E402
 from benchmarks import report  # noqa: E402
 from benchmarks.checkpoint import latest_checkpoint, save_checkpoint  # noqa: E402
 from benchmarks.evaluation import CURVE_COLUMNS, TimedEvalCallback  # noqa: E402
-from benchmarks.run import SUMMARY_COLUMNS, Run, append_summary, matched_wall, plan, read_csv  # noqa: E402
+from benchmarks.run import SUMMARY_COLUMNS, Run, append_summary, matched_wall, plan, read_csv, without_threads  # noqa: E402
 from benchmarks.suites import SUITES, Spec  # noqa: E402
 from sb3_pcvf import PCAC  # noqa: E402
 from sb3_pcvf.exp_manager import PCVFExperimentManager  # noqa: E402
@@ -109,7 +109,9 @@ def test_stopped_run_resumes_from_its_checkpoint(tmp_path):
     assert checkpoint is not None and 0 < checkpoint.env_steps < 60_000
     assert not (tmp_path / "results" / "summary.csv").exists()
 
-    result = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=300)
+    # The thread count changes the speed, not the run: it resumes at another one
+    threads = "2" if (os.cpu_count() or 1) >= 2 else "1"
+    result = subprocess.run([*command, "--threads", threads], cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert result.returncode == 0, result.stdout + result.stderr
     assert f"resuming at {checkpoint.env_steps} env steps" in result.stdout
     curve = read_csv(tmp_path / "results" / "Pendulum-v1" / "pcac" / "seed0.csv")
@@ -123,6 +125,20 @@ def test_stopped_run_resumes_from_its_checkpoint(tmp_path):
     # The zoo's final model (where final_policies looks for it) counts every step, the stopped run's too
     model = PCAC.load(tmp_path / "logs" / "Pendulum-v1" / "pcac" / "seed0" / "pcac" / "Pendulum-v1_1" / "Pendulum-v1.zip")
     assert model.num_timesteps == 60_000
+
+
+def test_threads_reach_the_training_command_but_not_what_a_checkpoint_must_match(tmp_path):
+    spec = SUITES["pendulum-pcvf"][0]
+    one, two = (Run(spec, 0, 400, 200, 2, threads=threads).command(tmp_path / "curve.csv", tmp_path) for threads in (1, 2))
+    assert one[one.index("--num-threads") + 1] == "1" and two[two.index("--num-threads") + 1] == "2"
+    assert without_threads(" ".join(one)) == without_threads(" ".join(two))
+    other_seed = Run(spec, 1, 400, 200, 2).command(tmp_path / "curve.csv", tmp_path)
+    assert without_threads(" ".join(other_seed)) != without_threads(" ".join(one))
+
+
+def test_bad_thread_count_is_refused(tmp_path):
+    result = subprocess.run([*runner_command(tmp_path, 400, "--threads", "0"), "--dry-run"], cwd=ROOT, capture_output=True, text=True)
+    assert result.returncode == 2 and "--threads must be in [1, " in result.stderr
 
 
 def test_latest_checkpoint_is_the_complete_one_the_pointer_names(tmp_path):
@@ -232,7 +248,7 @@ def test_every_ablation_change_reaches_the_model(tmp_path, monkeypatch, spec):
 def test_algos_select_labels_and_keys_without_a_label(suite, algos, expected):
     args = argparse.Namespace(
         suite=suite, algos=algos, seeds=[0], timesteps=None, eval_freq=None, n_evals=20, max_wall=None, eval_episodes=10,
-        params=[], checkpoint_interval=600.0,
+        params=[], checkpoint_interval=600.0, threads=1,
     )  # fmt: skip
     assert [run.spec.name for run in plan(args, [])] == expected
 
