@@ -231,7 +231,8 @@ HALFCHEETAH_CHANGES = {
     # 5, 3, 0 and 0 of 100 episodes)
     "norm_obs-linear-turnover_penalty": {**HALFCHEETAH_NORM_OBS, **LINEAR_HALFCHEETAH_ACTOR, **TURNOVER_PENALTY},
     # The penalty alone, on Table 6's 17-128-128-6 actor: whether it, rather than the linear actor, lifts the
-    # `norm_obs` seeds whose fast gaits turn over
+    # `norm_obs` seeds whose fast gaits turn over (worse on seed 0: 2,092 at 3M against 2,979, a slower gait whose
+    # final policy still turns over in 17 of 100 episodes)
     "norm_obs-turnover_penalty": {**HALFCHEETAH_NORM_OBS, **TURNOVER_PENALTY},
 }
 
