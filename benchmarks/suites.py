@@ -227,8 +227,8 @@ HALFCHEETAH_CHANGES = {
     # So the training episodes end on turning over with a penalty of 3,000, about what the rest of a 1,000-step
     # evaluation earns upright at 4 per step from step 250: weighed 0.05 to 0.08 at steps 250 to 300, it is still
     # larger than the start-state returns of most compared policies differ by, so a policy that turns over loses
-    # (3,291, 5,155, 3,480 and 4,626 at 3M on 4 seeds, the best HalfCheetah variant; its final policies turn over in
-    # 5, 3, 0 and 0 of 100 episodes)
+    # (3,291, 5,155, 3,480, 4,626 and 3,491 at 3M on 5 seeds, the best HalfCheetah variant; its final policies turn
+    # over in 5, 3, 0, 0 and 0 of 100 episodes)
     "norm_obs-linear-turnover_penalty": {**HALFCHEETAH_NORM_OBS, **LINEAR_HALFCHEETAH_ACTOR, **TURNOVER_PENALTY},
     # The penalty alone, on Table 6's 17-128-128-6 actor: whether it, rather than the linear actor, lifts the
     # `norm_obs` seeds whose fast gaits turn over (worse on seed 0: 2,092 at 3M against 2,979, a slower gait whose

@@ -27,18 +27,6 @@ from benchmarks.suites import SUITES, Spec
 RESULTS = Path(__file__).parent / "results" / "threads.json"
 
 
-def find_spec(suite: str, label: str) -> Spec:
-    """
-    :param suite: Name of a run set
-    :param label: Label of one of its entries
-    :return: That entry
-    """
-    specs = {spec.name: spec for spec in SUITES[suite]}
-    if label not in specs:
-        raise ValueError(f"--algo must be a label of the suite {suite!r}: one of {sorted(specs)}, got {label!r}")
-    return specs[label]
-
-
 def training_seconds(spec: Spec, timesteps: int, threads: int) -> float:
     """
     :param spec: What to train
@@ -65,10 +53,10 @@ def main() -> None:
         parser.error(f"--threads must start with 1 and stay within this machine's {os.cpu_count()} cores, got {args.threads}")
     if args.timesteps <= 0 or args.repeats <= 0:
         parser.error("--timesteps and --repeats must be > 0")
-    try:
-        spec = find_spec(args.suite, args.algo)
-    except ValueError as error:
-        parser.error(str(error))
+    spec = next((spec for spec in SUITES[args.suite] if spec.name == args.algo), None)
+    if spec is None:
+        labels = sorted(spec.name for spec in SUITES[args.suite])
+        parser.error(f"--algo must be a label of the suite {args.suite!r}: one of {labels}, got {args.algo!r}")
 
     seconds: dict[int, list[float]] = {threads: [] for threads in args.threads}
     for repeat in range(args.repeats):
