@@ -218,7 +218,7 @@ HALFCHEETAH_CHANGES = {
     # standardised observations: the actor 17-6 (tanh of one linear layer, 108 parameters) instead of Table 6's
     # 17-128-128-6 (19,590 parameters), so that the critic ranks policies in a space 180 times smaller, and each probe
     # state's action is the tanh of a linear function of the parameters; the rest as `norm_obs` (3,810, 1,895,
-    # 2,522 and 261 at 3M on 4 seeds: better than `norm_obs` on seeds 0 and 2, fast gaits that turn over on three)
+    # 2,522, 261 and 3,431 at 3M on 5 seeds: better than `norm_obs` on seeds 0 and 2, fast gaits that turn over on three)
     "norm_obs-linear": {**HALFCHEETAH_NORM_OBS, **LINEAR_HALFCHEETAH_ACTOR},
     # The linear actor's gaits earn about 4 per step upright, but its final policies turn over in 1 to 100 of 100
     # episodes, most of them before step 300 (median steps 136 to 297), so within the training rollouts, where the
