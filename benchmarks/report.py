@@ -581,7 +581,8 @@ def report(results: Path, output: Path, embeddings: Path, readme: Optional[Path]
         f"written by `python -m benchmarks.run --suite <set>` (run sets: {', '.join(f'`{name}`' for name in SUITES)}; "
         f"budgets and seed counts in `benchmarks/suites.py`). Runs dated {dates[0]}..{dates[-1]}.",
         "Each run trains through the zoo front end with its shipped hyperparameters (`sb3_pcvf/hyperparams/`, "
-        "the zoo's files for the zoo's keys on Pendulum) and one torch thread, and is evaluated deterministically "
+        "the zoo's files for the zoo's keys on Pendulum) and one torch thread (HalfCheetah `nstep_pcac` seed 2: two for "
+        "1.2M of its 3M steps, see README), and is evaluated deterministically "
         "at step 0, at evenly spaced env steps and at the end (*evaluations*: how many, times the episodes of "
         "each), on full-length episodes (HalfCheetah trains on 300-step rollouts and is evaluated on 1000). *final eval*: the last "
         "evaluation of each seed; *last quarter*: each seed's mean over its evaluations in the last quarter of "

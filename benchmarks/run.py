@@ -20,8 +20,8 @@ resumes from its latest checkpoint the next time (the rest of its zoo logs wiped
 when it has none. Results are written only when a run finishes, each file replaced atomically; its
 checkpoints are then deleted. Stopping the runner (Ctrl-C, SIGTERM) stops its training processes.
 
-Each training process runs ``--threads`` torch threads (default 1, what every committed run used;
-:mod:`benchmarks.threads` measures what more buy).
+Each training process runs ``--threads`` torch threads (default 1, what the committed runs used, but for 1.2M
+of the 3M steps of HalfCheetah ``nstep_pcac`` seed 2; :mod:`benchmarks.threads` measures what more buy).
 """
 
 import argparse
