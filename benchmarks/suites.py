@@ -231,8 +231,8 @@ HALFCHEETAH_CHANGES = {
     # over in 5, 3, 0, 0 and 0 of 100 episodes)
     "norm_obs-linear-turnover_penalty": {**HALFCHEETAH_NORM_OBS, **LINEAR_HALFCHEETAH_ACTOR, **TURNOVER_PENALTY},
     # The penalty alone, on Table 6's 17-128-128-6 actor: whether it, rather than the linear actor, lifts the
-    # `norm_obs` seeds whose fast gaits turn over (worse on seed 0: 2,092 at 3M against 2,979, a slower gait whose
-    # final policy still turns over in 17 of 100 episodes)
+    # `norm_obs` seeds whose fast gaits turn over (2,092 and 2,786 at 3M on seeds 0 and 1 against 2,979 and 2,396:
+    # -248 on the paired mean; their final policies still turn over in 17 and 14 of 100 episodes)
     "norm_obs-turnover_penalty": {**HALFCHEETAH_NORM_OBS, **TURNOVER_PENALTY},
 }
 
