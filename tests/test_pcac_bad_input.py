@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 from gymnasium import spaces
 
-from sb3_pcvf import PCAC
+from sb3_pcvf import PCAC, PSSVF
 
 
 class DictObsEnv(gym.Env):
@@ -71,3 +71,33 @@ def test_multi_discrete_actions_rejected():
     env.action_space = spaces.MultiDiscrete([2, 3])
     with pytest.raises(ValueError, match="action space must be a continuous"):
         PCAC("MlpPolicy", env)
+
+
+@pytest.mark.parametrize(
+    "low, high",
+    [(-np.inf, np.inf), (0.0, np.inf), (-np.inf, 1.0), (np.array([-1.0, -1.0], np.float32), np.array([1.0, np.inf], np.float32))],
+)
+def test_unbounded_action_spaces_rejected(low, high):
+    env = DictObsEnv()
+    env.observation_space = spaces.Box(-1, 1, (2,))
+    env.action_space = spaces.Box(low, high, (2,), dtype=np.float32)
+    with pytest.raises(ValueError, match="action space must be bounded.*Box"):
+        PCAC("MlpPolicy", env)
+
+
+@pytest.mark.parametrize("value_input, rows_per_policy", [("state", 200), ("start_state", 1)])
+def test_buffer_memory_estimate(value_input, rows_per_policy):
+    model = PCAC("MlpPolicy", "Pendulum-v1", value_input=value_input, buffer_size=10_000)
+    # 3-64-1 actor: 3 * 64 + 64 + 64 + 1 parameters, float32, plus two int64 counters per policy
+    policy_bytes = 4 * 321 + 16
+    # Rows: obs (3 float32) and target (float32) for State PCAC, the target alone for Start State; an int64 id each
+    row_bytes = (16 if value_input == "state" else 4) + 8
+    n_policies = 10_000 // rows_per_policy
+    assert model.estimate_buffer_nbytes() == 10_000 * row_bytes + n_policies * policy_bytes
+
+
+def test_a_buffer_larger_than_the_free_memory_warns():
+    with pytest.warns(UserWarning, match="buffer_size=1000000000.*lower buffer_size"):
+        model = PSSVF("MlpPolicy", "Pendulum-v1", buffer_size=10**9)
+    # Nothing is allocated before the first rows arrive
+    assert model.replay_buffer.nbytes == 0

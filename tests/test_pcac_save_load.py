@@ -58,13 +58,13 @@ def test_learning_continues_after_load_with_buffer(tmp_path):
     assert loaded._n_updates == 4
 
 
-def test_consecutive_learn_calls_continue_the_episode():
+def test_consecutive_learn_calls_start_new_episodes():
     model = PCAC("MlpPolicy", "Pendulum-v1", **TINY, seed=0)
     model.learn(300)
     assert model.replay_buffer.size() == 200
-    model.learn(100, reset_num_timesteps=False)
-    # The half-finished episode went on: 2 complete episodes
-    assert model.num_timesteps == 400 and model.replay_buffer.size() == 400 and model.replay_buffer.n_policies == 2
+    model.learn(200, reset_num_timesteps=False)
+    # The half-finished episode is dropped, not continued: 2 complete episodes
+    assert model.num_timesteps == 500 and model.replay_buffer.size() == 400 and model.replay_buffer.n_policies == 2
 
 
 def test_load_replay_buffer_rejects_a_buffer_of_another_model(tmp_path):

@@ -274,7 +274,7 @@ def test_save_load(tmp_path, name):
     assert set(loaded_params) == set(params)
     for key, value in params["policy"].items():
         th.testing.assert_close(loaded_params["policy"][key], value)
-    for option in ["n_actors", "gamma", "segment_length", "tau", "value_input", "symmetric", "margin", "actor_loss"]:
+    for option in ["n_actors", "gamma", "n_steps", "tau", "value_input", "symmetric", "margin", "actor_loss"]:
         assert getattr(loaded, option, None) == getattr(model, option, None)
     assert (getattr(loaded.policy, "critic_target", None) is None) == (getattr(model, "tau", 1.0) == 1.0)
     loaded.load_replay_buffer(tmp_path / "buffer.pkl")

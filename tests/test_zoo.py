@@ -217,6 +217,8 @@ def test_every_yml_entry_builds_a_model(tmp_path, monkeypatch, algo, env_id, con
     assert model.policy.net_arch["pi"] == expected_actor
     # The replay buffer is allocated on the first insertion, not when the model is built
     assert model.replay_buffer.nbytes == 0
+    # and fits, when full, in a third of a 24 GB machine
+    assert model.estimate_buffer_nbytes() < 8e9
     if env_id == "HalfCheetah-v5":
         assert manager.env_kwargs == {"max_episode_steps": 300}
         assert manager.eval_env_kwargs == {"max_episode_steps": None}

@@ -1,27 +1,37 @@
 """Base class of policy-conditioned algorithms: exploration in parameter space, rollouts, bookkeeping."""
 
+import dataclasses
 import io
 import pathlib
+import pickle
 import sys
 import time
+import warnings
+import zipfile
 from collections import deque
+from collections.abc import Iterable
+from copy import deepcopy
 from typing import Any, NamedTuple, Optional, TypeVar, Union
 
+import gymnasium as gym
 import numpy as np
+import psutil
 import torch as th
 from gymnasium import spaces
 from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.evaluation import evaluate_policy
+from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.save_util import load_from_pkl, save_to_pkl
 from stable_baselines3.common.type_aliases import GymEnv, MaybeCallback, Schedule
 from stable_baselines3.common.utils import FloatSchedule, safe_mean, update_learning_rate
-from stable_baselines3.common.vec_env import VecEnv
+from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv, VecNormalize
 
 from sb3_pcvf.common.buffers import FieldSpec, PolicyReplayBuffer
 from sb3_pcvf.common.cpu import configure_cpu_for_training
 from sb3_pcvf.common.exploration import NoiseStd, ParameterExplorer, check_exploration_options
 from sb3_pcvf.common.policies import FlatActor, PCVFPolicy
+from sb3_pcvf.common.save_util import atomic_write, check_saved_class
 
 SelfBasePCVF = TypeVar("SelfBasePCVF", bound="BasePCVF")
 
@@ -42,11 +52,30 @@ class Rollout(NamedTuple):
 
 
 class _EnvRollout:
-    """The exploration policy an env is running and what it has produced so far."""
+    """
+    The exploration policy an env is running, what it has produced so far, and the episode it belongs to.
 
-    def __init__(self, params: np.ndarray, actor_index: Optional[int]) -> None:
+    :param params: The exploration policy
+    :param actor_index: The actor it was made from (None: a freshly initialised network)
+    :param episode_actor: The actor the env's episode explores around (every policy of one episode is
+        made from it)
+    :param episode_return: Return of the episode before this policy took over
+    :param episode_fresh: Whether a freshly initialised network acted earlier in the episode
+    """
+
+    def __init__(
+        self,
+        params: np.ndarray,
+        actor_index: Optional[int],
+        episode_actor: int,
+        episode_return: float = 0.0,
+        episode_fresh: bool = False,
+    ) -> None:
         self.params = params
         self.actor_index = actor_index
+        self.episode_actor = episode_actor
+        self.episode_return = episode_return
+        self.episode_fresh = episode_fresh or actor_index is None
         self.obs: list[np.ndarray] = []
         self.actions: list[np.ndarray] = []
         self.rewards: list[float] = []
@@ -64,10 +93,22 @@ def check_positive(name: str, value: Union[int, float]) -> None:
 class BasePCVF(BaseAlgorithm):
     """
     The loop shared by policy-conditioned algorithms (thesis Algorithm 1 and its variants). Each env of
-    the VecEnv runs its own exploration policy, made from a uniformly chosen actor by parameter noise.
-    When a policy's turn ends (its episode ends, or ``segment_length`` steps for N-step variants), its
-    :class:`Rollout` goes to ``_store_rollout`` (targets, replay buffer) and ``train`` runs
-    (``critic_steps`` and ``actor_steps`` gradient steps), then the env gets a new exploration policy.
+    the VecEnv runs its own exploration policy, made by parameter noise from an actor chosen uniformly
+    for each episode. When a policy's turn ends (its episode ends, or after ``_segment_length()`` steps
+    for N-step variants), its :class:`Rollout` goes to ``_store_rollout`` (targets, replay buffer) and
+    ``train`` runs (``critic_steps`` and ``actor_steps`` gradient steps), then the env gets a new
+    exploration policy.
+
+    Every stored rollout is exactly one env episode, or one segment of one episode. ``learn`` cannot
+    know whether the env was used between two calls (``evaluate_policy`` on the training env, say),
+    so each call resets the env and drops the rollouts left unfinished by the previous call: at most
+    one partial episode per env and per call is lost. A step on which a callback stops training is
+    still recorded, and a rollout it ends is stored, without the training phase that would follow.
+
+    Callbacks are called as by SB3's off-policy algorithms: ``on_training_start``, then
+    ``on_rollout_start`` / ``on_rollout_end`` around each collection between two training phases,
+    ``on_step`` after every env step (``self.locals`` holds ``new_obs``, ``rewards``, ``dones``,
+    ``infos`` and ``actions``), ``on_training_end``.
 
     Subclasses define ``_buffer_fields``, ``_store_rollout`` and ``train``.
 
@@ -76,8 +117,8 @@ class BasePCVF(BaseAlgorithm):
     (:func:`~sb3_pcvf.common.cpu.configure_cpu_for_training`).
 
     With several actors, ``predict`` uses the active actor: by default the one whose last
-    ``actor_window`` exploration rollouts made from it (fresh networks, which carry nothing of it, left
-    out) earned the highest mean return; ``select_actor`` pins one and ``evaluate_actors`` evaluates them all.
+    ``actor_window`` exploration episodes made from it (episodes in which a fresh network acted, which
+    say nothing of it, left out) earned the highest mean return; ``select_actor`` pins one and ``evaluate_actors`` evaluates them all.
 
     :param policy: The policy model (``"MlpPolicy"`` or a class)
     :param env: The environment (``Box`` observations and actions)
@@ -96,8 +137,6 @@ class BasePCVF(BaseAlgorithm):
     :param replay_sampling: ``"uniform"`` over rows, or ``"recency"``: policies weighted by
         ``(1 / age) ** recency_exponent``, rows uniform within a policy
     :param recency_exponent: Exponent of recency-weighted sampling
-    :param segment_length: If set, an exploration policy's turn ends after this many steps even if
-        the episode goes on (N-step variants)
     :param policy_kwargs: Extra arguments of the policy (``net_arch``, ``optimizer_class``, ...)
     :param stats_window_size: Episodes averaged for the rollout logs
     :param tensorboard_log: Tensorboard log folder
@@ -128,7 +167,6 @@ class BasePCVF(BaseAlgorithm):
         n_actors: int = 1,
         replay_sampling: str = "uniform",
         recency_exponent: float = 1.1,
-        segment_length: Optional[int] = None,
         policy_kwargs: Optional[dict[str, Any]] = None,
         stats_window_size: int = 100,
         tensorboard_log: Optional[str] = None,
@@ -144,8 +182,6 @@ class BasePCVF(BaseAlgorithm):
         for name, value in dict(critic_steps=critic_steps, actor_steps=actor_steps).items():
             if value < 0:
                 raise ValueError(f"{name} must be >= 0, got {value!r}")
-        if segment_length is not None:
-            check_positive("segment_length", segment_length)
         if not 0.0 <= gamma <= 1.0:
             raise ValueError(f"gamma must be in [0, 1], got {gamma!r}")
         if replay_sampling not in REPLAY_SAMPLINGS:
@@ -175,8 +211,9 @@ class BasePCVF(BaseAlgorithm):
         self.n_actors = n_actors
         self.replay_sampling = replay_sampling
         self.recency_exponent = recency_exponent
-        self.segment_length = segment_length
         self.pinned_actor: Optional[int] = None
+        # Saved with the model, so that load() can tell a zip of another class
+        self._algorithm_name = type(self).__name__
         self._actor_returns = [deque(maxlen=self.actor_window) for _ in range(n_actors)]
         self._env_rollouts: Optional[list[_EnvRollout]] = None
         self._rollout_layers: Optional[list[tuple[np.ndarray, np.ndarray]]] = None
@@ -188,6 +225,11 @@ class BasePCVF(BaseAlgorithm):
         env = BaseAlgorithm._wrap_env(env, verbose, monitor_wrapper)
         if not isinstance(env.action_space, spaces.Box):
             raise ValueError(f"The action space must be a continuous gymnasium.spaces.Box, got {env.action_space}")
+        if not (np.all(np.isfinite(env.action_space.low)) and np.all(np.isfinite(env.action_space.high))):
+            raise ValueError(
+                f"The action space must be bounded (finite low and high), got {env.action_space}: actions are "
+                "rescaled from [-1, 1] to the bounds; clip or rescale an unbounded action space with a wrapper"
+            )
         if not isinstance(env.observation_space, spaces.Box) or len(env.observation_space.shape) != 1:
             raise ValueError(
                 f"The observation space must be a flat (1-D) gymnasium.spaces.Box, got {env.observation_space}; "
@@ -202,6 +244,51 @@ class BasePCVF(BaseAlgorithm):
     def _buffer_fields(self) -> FieldSpec:
         """:return: The replay buffer's fields: name -> (shape of a row, dtype)"""
         raise NotImplementedError
+
+    def _segment_length(self) -> Optional[int]:
+        """:return: Steps after which an exploration policy hands over within an episode (None: at episode end)"""
+        return None
+
+    def _rows_per_rollout(self) -> Optional[int]:
+        """
+        :return: Replay rows that a rollout run to its full length adds (by default one per step: the
+            segment length, or the env's time limit), None if unknown
+        """
+        segment_length = self._segment_length()
+        if segment_length is not None:
+            return segment_length
+        if self.env is None:
+            return None
+        return getattr(self.env.get_attr("spec")[0], "max_episode_steps", None)
+
+    def estimate_buffer_nbytes(self) -> int:
+        """
+        Memory of the replay buffer once full: its rows plus one parameter vector per policy. Rollouts
+        are assumed to run their full length (see ``_rows_per_rollout``); episodes that end earlier
+        store more policies. With an unknown length, every row is assumed to have its own policy.
+
+        :return: Estimated bytes
+        """
+        buffer = self.replay_buffer
+        row_bytes = sum(int(np.prod(shape)) * dtype.itemsize for shape, dtype in buffer.fields.values())
+        row_bytes += np.dtype(np.int64).itemsize  # the row's policy id
+        rows_per_rollout = self._rows_per_rollout() or 1
+        n_policies = -(-self.buffer_size // rows_per_rollout)
+        # A parameter vector (float32) plus its reference count and birth number (int64 each)
+        policy_bytes = 4 * self.functional_policy.n_params + 16
+        return self.buffer_size * row_bytes + n_policies * policy_bytes
+
+    def _warn_if_buffer_exceeds_memory(self) -> None:
+        """Warn when the full replay buffer would not fit in the memory available now."""
+        needed = self.estimate_buffer_nbytes()
+        available = psutil.virtual_memory().available
+        if needed > available:
+            warnings.warn(
+                f"The replay buffer of {type(self).__name__} (buffer_size={self.buffer_size}) needs about "
+                f"{needed / 1e9:.2f} GB when full (rows plus policies of {self.functional_policy.n_params} "
+                f"parameters), more than the {available / 1e9:.2f} GB of memory available now: lower buffer_size",
+                stacklevel=3,
+            )
 
     def _store_rollout(self, rollout: Rollout) -> None:
         """
@@ -237,6 +324,8 @@ class BasePCVF(BaseAlgorithm):
             device=self.device,
             recency_exponent=self.recency_exponent if self.replay_sampling == "recency" else None,
         )
+        if self.env is not None:
+            self._warn_if_buffer_exceeds_memory()
         low, high = self.action_space.low, self.action_space.high  # type: ignore[attr-defined]
         self._action_low = low.astype(np.float32)
         self._action_half_range = ((high - low) / 2.0).astype(np.float32)
@@ -275,13 +364,14 @@ class BasePCVF(BaseAlgorithm):
         """
         Evaluate every actor deterministically with SB3's ``evaluate_policy``.
 
-        :param env: Evaluation env (default: the training env)
+        :param env: Evaluation env (default: a new env made from the training env's spec, so that
+            the training env's episodes are left alone; under ``VecNormalize`` it uses the training
+            env's observation statistics)
         :param n_eval_episodes: Episodes per actor
         :param select_best: Pin the actor with the best mean return
         :return: (mean, std) of the episode return of each actor
         """
-        eval_env = self.env if env is None else env
-        assert eval_env is not None, "evaluate_actors needs an env when the model has none"
+        eval_env = self.make_eval_env() if env is None else env
         previous = int(self.policy.active_actor)
         results = []
         for index in range(self.n_actors):
@@ -292,6 +382,37 @@ class BasePCVF(BaseAlgorithm):
         if select_best:
             self.select_actor(int(np.argmax([mean for mean, _ in results])))
         return results
+
+    def make_eval_env(self) -> VecEnv:
+        """
+        :return: A new single env made from the training env's gymnasium spec (same id and options,
+            time limit included, and the wrappers that gymnasium can recreate), monitored; wrapped in a
+            frozen ``VecNormalize`` with the training statistics when the training env is normalised
+        """
+        if self.env is None:
+            raise ValueError("This model has no env: pass the evaluation env explicitly")
+        spec = self.env.get_attr("spec")[0]
+        if spec is None:
+            raise ValueError(
+                "The training env was not made from a registered gymnasium id, so no evaluation env can be "
+                "made from its spec: pass the evaluation env explicitly"
+            )
+        # Wrappers that record no constructor arguments (SB3's Monitor among them) cannot be recreated
+        wrappers = tuple(wrapper for wrapper in spec.additional_wrappers if wrapper.kwargs is not None)
+        spec = dataclasses.replace(spec, additional_wrappers=wrappers)
+        eval_env: VecEnv = DummyVecEnv([lambda: Monitor(gym.make(spec))])
+        train_normalize = self.get_vec_normalize_env()
+        if train_normalize is not None:
+            eval_env = VecNormalize(
+                eval_env,
+                training=False,
+                norm_obs=train_normalize.norm_obs,
+                norm_reward=False,
+                clip_obs=train_normalize.clip_obs,
+                epsilon=train_normalize.epsilon,
+            )
+            eval_env.obs_rms = deepcopy(train_normalize.obs_rms)
+        return eval_env
 
     def _excluded_save_params(self) -> list[str]:
         return [
@@ -309,13 +430,67 @@ class BasePCVF(BaseAlgorithm):
         actor_optimizers = [f"policy.actors.{index}.optimizer" for index in range(self.n_actors)]
         return ["policy", "policy.critic.optimizer", *actor_optimizers], []
 
+    def save(
+        self,
+        path: Union[str, pathlib.Path, io.BufferedIOBase],
+        exclude: Optional[Iterable[str]] = None,
+        include: Optional[Iterable[str]] = None,
+    ) -> None:
+        """
+        Save the model as a zip file, as SB3 does. A file path is written atomically: a process killed
+        while saving leaves the previous file (or none), never a truncated one.
+
+        :param path: Destination (``.zip`` is appended when the path has no suffix)
+        :param exclude: Attributes not to save, besides the default ones
+        :param include: Attributes to save that are excluded by default
+        """
+        if isinstance(path, io.BufferedIOBase):
+            super().save(path, exclude, include)
+            return
+        with atomic_write(path, "zip") as tmp_path:
+            super().save(tmp_path, exclude, include)
+
+    @classmethod
+    def load(  # type: ignore[override]
+        cls: type[SelfBasePCVF],
+        path: Union[str, pathlib.Path, io.BufferedIOBase],
+        env: Optional[GymEnv] = None,
+        device: Union[th.device, str] = "auto",
+        custom_objects: Optional[dict[str, Any]] = None,
+        print_system_info: bool = False,
+        force_reset: bool = True,
+        **kwargs: Any,
+    ) -> SelfBasePCVF:
+        """
+        Load a model saved by ``save``, as SB3's ``load`` does. A file that is not a complete model zip,
+        or a model saved by another algorithm class, raises a ``ValueError`` that says so.
+
+        :param path: The saved model
+        :param env: The env to continue training in (None: inference only)
+        :param device: Torch device
+        :param custom_objects: Objects to replace when loading (see SB3's ``load``)
+        :param print_system_info: Print the system info of the save and of this machine
+        :param force_reset: Reset the env before the next training
+        :param kwargs: Attributes to change on the loaded model
+        :return: The loaded model
+        """
+        check_saved_class(path, cls)
+        try:
+            return super().load(path, env, device, custom_objects, print_system_info, force_reset, **kwargs)
+        except (zipfile.BadZipFile, EOFError, pickle.UnpicklingError, RuntimeError) as error:
+            raise ValueError(f"Cannot load {path} as {cls.__name__}: the file is damaged or incomplete ({error})") from error
+
     def save_replay_buffer(self, path: Union[str, pathlib.Path, io.BufferedIOBase]) -> None:
         """
-        Save the replay buffer, with its policy bank, as a pickle file.
+        Save the replay buffer, with its policy bank, as a pickle file; a file path is written atomically.
 
-        :param path: Destination (folders are created as needed)
+        :param path: Destination (folders are created as needed; ``.pkl`` is appended when the path has no suffix)
         """
-        save_to_pkl(path, self.replay_buffer, self.verbose)
+        if isinstance(path, io.BufferedIOBase):
+            save_to_pkl(path, self.replay_buffer, self.verbose)
+            return
+        with atomic_write(path, "pkl") as tmp_path:
+            save_to_pkl(tmp_path, self.replay_buffer, self.verbose)
 
     def load_replay_buffer(self, path: Union[str, pathlib.Path, io.BufferedIOBase], truncate_last_traj: bool = True) -> None:
         """
@@ -325,7 +500,10 @@ class BasePCVF(BaseAlgorithm):
         :param truncate_last_traj: Accepted for compatibility with SB3's off-policy algorithms (rl-zoo3
             passes it); it has no effect, since rows are only stored for finished rollouts
         """
-        replay_buffer = load_from_pkl(path, self.verbose)
+        try:
+            replay_buffer = load_from_pkl(path, self.verbose)
+        except (EOFError, pickle.UnpicklingError) as error:
+            raise ValueError(f"Cannot load the replay buffer {path}: the file is damaged or incomplete ({error})") from error
         if not isinstance(replay_buffer, PolicyReplayBuffer):
             raise ValueError(f"{path} does not hold a PolicyReplayBuffer but a {type(replay_buffer).__name__}")
         if replay_buffer.fields != self.replay_buffer.fields:
@@ -343,21 +521,32 @@ class BasePCVF(BaseAlgorithm):
         tb_log_name: str = "run",
         progress_bar: bool = False,
     ) -> tuple[int, BaseCallback]:
-        env_reset = reset_num_timesteps or self._last_obs is None
+        # Whatever happened to the env since the last call, every call starts fresh episodes: a
+        # rollout is never continued on an env that may have been stepped or reset in between
+        self._last_obs = None
         total_timesteps, callback = super()._setup_learn(
             total_timesteps, callback, reset_num_timesteps, tb_log_name, progress_bar
         )
-        if env_reset or self._env_rollouts is None:
-            self._env_rollouts = [self._new_env_rollout() for _ in range(self.n_envs)]
-            self._rollout_layers = None
+        self._env_rollouts = [self._new_env_rollout() for _ in range(self.n_envs)]
+        self._rollout_layers = None
         configure_cpu_for_training()
         return total_timesteps, callback
 
-    def _new_env_rollout(self) -> _EnvRollout:
-        actor_index = int(np.random.randint(self.n_actors))
+    def _new_env_rollout(self, episode: Optional[_EnvRollout] = None) -> _EnvRollout:
+        """
+        :param episode: The rollout that handed over within its episode (None: a new episode, explored
+            around an actor chosen uniformly)
+        :return: A new exploration policy for an env
+        """
+        actor_index = int(np.random.randint(self.n_actors)) if episode is None else episode.episode_actor
         with th.no_grad():
             exploration = self.explorer(self.policy.actors[actor_index].params)
-        return _EnvRollout(exploration.params.cpu().numpy(), None if exploration.fresh else actor_index)
+        params = exploration.params.cpu().numpy()
+        made_from = None if exploration.fresh else actor_index
+        if episode is None:
+            return _EnvRollout(params, made_from, actor_index)
+        episode_return = episode.episode_return + float(np.sum(episode.rewards))
+        return _EnvRollout(params, made_from, actor_index, episode_return, episode.episode_fresh)
 
     def learn(
         self: SelfBasePCVF,
@@ -369,7 +558,7 @@ class BasePCVF(BaseAlgorithm):
         progress_bar: bool = False,
     ) -> SelfBasePCVF:
         """
-        Train the model.
+        Train the model. Each call starts new episodes (see the class docstring).
 
         :param total_timesteps: Number of env steps
         :param callback: Callback(s) called at every env step
@@ -384,15 +573,19 @@ class BasePCVF(BaseAlgorithm):
         )
         callback.on_training_start(locals(), globals())
         assert self.env is not None and self._env_rollouts is not None
+        callback.on_rollout_start()
         while self.num_timesteps < total_timesteps:
             if not self._env_step(callback, log_interval):
                 break
+        callback.on_rollout_end()
         callback.on_training_end()
         return self
 
     def _env_step(self, callback: BaseCallback, log_interval: Optional[int]) -> bool:
         """
-        One step of every env with its own exploration policy.
+        One step of every env with its own exploration policy. The step is recorded, and the rollouts
+        it finishes are stored, before ``callback.on_step()``, so that a checkpoint written there holds
+        them; the training phases they start follow unless the callback asked to stop.
 
         :param callback: Called after the step
         :param log_interval: Log every ``log_interval`` episodes
@@ -408,26 +601,45 @@ class BasePCVF(BaseAlgorithm):
         actions = self.functional_policy.apply_numpy_layers(self._rollout_layers, obs[:, None, :].astype(np.float32))[:, 0]
         new_obs, rewards, dones, infos = self.env.step(self._action_low + (actions + 1.0) * self._action_half_range)
         self.num_timesteps += self.env.num_envs
-        callback.update_locals(locals())
-        if not callback.on_step():
-            return False
-        self._update_info_buffer(infos, dones)
-        self._update_current_progress_remaining(self.num_timesteps, self._total_timesteps)
+        segment_length = self._segment_length()
+        finished = []
         for index, rollout in enumerate(self._env_rollouts):
             rollout.obs.append(obs[index])
             rollout.actions.append(actions[index])
             rollout.rewards.append(float(rewards[index]))
             if dones[index]:
                 truncated = infos[index].get("TimeLimit.truncated", False)
-                self._finish_rollout(index, infos[index]["terminal_observation"], not truncated, True, log_interval)
-            elif self.segment_length is not None and len(rollout.rewards) >= self.segment_length:
-                self._finish_rollout(index, new_obs[index], False, False, log_interval)
+                self._store_env_rollout(index, infos[index]["terminal_observation"], not truncated, True)
+                finished.append(index)
+            elif segment_length is not None and len(rollout.rewards) >= segment_length:
+                self._store_env_rollout(index, new_obs[index], False, False)
+                finished.append(index)
         self._last_obs = new_obs
-        return True
+        callback.update_locals(locals())
+        continue_training = callback.on_step()
+        self._update_info_buffer(infos, dones)
+        self._update_current_progress_remaining(self.num_timesteps, self._total_timesteps)
+        if not finished:
+            return continue_training
+        if continue_training:
+            callback.on_rollout_end()
+        for index in finished:
+            if continue_training:
+                self.train()
+            self._next_env_rollout(index, bool(dones[index]), log_interval)
+        if continue_training:
+            callback.on_rollout_start()
+        return continue_training
 
-    def _finish_rollout(
-        self, env_index: int, final_obs: np.ndarray, terminated: bool, episode_end: bool, log_interval: Optional[int]
-    ) -> None:
+    def _store_env_rollout(self, env_index: int, final_obs: np.ndarray, terminated: bool, episode_end: bool) -> None:
+        """
+        Turn an env's finished rollout into replay rows.
+
+        :param env_index: The env
+        :param final_obs: Observation after the rollout's last action
+        :param terminated: Whether the env reached a true terminal state
+        :param episode_end: Whether the env episode ended (terminal or time limit)
+        """
         assert self._env_rollouts is not None
         env_rollout = self._env_rollouts[env_index]
         rollout = Rollout(
@@ -441,19 +653,36 @@ class BasePCVF(BaseAlgorithm):
             actor_index=env_rollout.actor_index,
         )
         self._store_rollout(rollout)
-        self._record_actor_return(rollout)
-        self.train()
-        self._env_rollouts[env_index] = self._new_env_rollout()
+        if episode_end:
+            self._record_episode_return(env_rollout)
+
+    def _next_env_rollout(self, env_index: int, episode_end: bool, log_interval: Optional[int]) -> None:
+        """
+        Give an env whose rollout was stored its next exploration policy.
+
+        :param env_index: The env
+        :param episode_end: Whether its episode ended
+        :param log_interval: Log every ``log_interval`` episodes
+        """
+        assert self._env_rollouts is not None
+        self._env_rollouts[env_index] = self._new_env_rollout(None if episode_end else self._env_rollouts[env_index])
         self._rollout_layers = None
         if episode_end:
             self._episode_num += 1
             if log_interval is not None and self._episode_num % log_interval == 0:
                 self.dump_logs()
 
-    def _record_actor_return(self, rollout: Rollout) -> None:
-        if rollout.actor_index is None:
+    def _record_episode_return(self, last_rollout: _EnvRollout) -> None:
+        """
+        Count a finished episode's return for the actor it explored around (not if a fresh network
+        acted in it), and make the actor with the best recent mean active.
+
+        :param last_rollout: The episode's last rollout
+        """
+        if last_rollout.episode_fresh:
             return
-        self._actor_returns[rollout.actor_index].append(float(rollout.rewards.sum()))
+        episode_return = last_rollout.episode_return + float(np.sum(last_rollout.rewards))
+        self._actor_returns[last_rollout.episode_actor].append(episode_return)
         if self.n_actors > 1 and self.pinned_actor is None:
             means = [np.mean(returns) if returns else -np.inf for returns in self._actor_returns]
             self.policy.active_actor.fill_(int(np.argmax(means)))

@@ -3,7 +3,8 @@
 # buffer_size (episodes). The policy is embedded by its flat parameters; the return is undiscounted
 # (class default gamma=1, as in the paper and the thesis's implementation).
 # HalfCheetah: not in the table (the thesis tuned only PSVF there, section 3.2): PSVF's HalfCheetah
-# settings (Table 1), buffer_size counted in episodes.
+# settings (Table 1), except buffer_size, counted in episodes: 50000, every episode of the 15M-step
+# budget at 300 steps each (the table's 300000 would need about 23.5 GB of policies when full).
 # Policies: 3-64-1 on Pendulum, 17-128-128-6 on HalfCheetah (A.2).
 # n_timesteps: the budgets of the thesis's curves (Pendulum 2M, HalfCheetah 15M, Figures 2 and 17).
 # HalfCheetah trains on 300-step rollouts and is evaluated on the full 1000 steps (section 3.1).
@@ -34,7 +35,7 @@ HalfCheetah-v5:
   random_policy_prob: 0.0
   critic_learning_rate: !!float 1e-5
   learning_rate: !!float 3e-4
-  buffer_size: 300000
+  buffer_size: 50000
   batch_size: 32
   critic_steps: 5
   actor_steps: 5

@@ -127,8 +127,13 @@ class NStepPCAC(BootstrappedPCAC):
             device=device,
             _init_setup_model=_init_setup_model,
         )
-        # The base loop hands over to a new exploration policy every n_steps steps
-        self.segment_length = n_steps
+
+    def _segment_length(self) -> Optional[int]:
+        return self.n_steps
+
+    def _rows_per_rollout(self) -> Optional[int]:
+        # One row per segment
+        return 1
 
     def _store_rollout(self, rollout: Rollout) -> None:
         length = len(rollout.rewards)

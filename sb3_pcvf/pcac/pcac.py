@@ -150,6 +150,10 @@ class PCAC(BasePCVF):
             fields["actions"] = (action_shape, np.float32)
         return fields
 
+    def _rows_per_rollout(self) -> Optional[int]:
+        # One row per episode for the start-state critic
+        return 1 if self.value_input == "start_state" else super()._rows_per_rollout()
+
     def _store_rollout(self, rollout: Rollout) -> None:
         returns = discounted_returns_to_go(rollout.rewards, self.gamma)
         if self.value_input == "start_state":
