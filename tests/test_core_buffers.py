@@ -26,6 +26,59 @@ def check_consistent(buffer: PolicyReplayBuffer) -> None:
     np.testing.assert_array_equal(buffer.bank.ref_counts[held], np.unique(ids, return_counts=True)[1])
 
 
+def check_index(buffer: PolicyReplayBuffer) -> None:
+    """The per-policy bookkeeping of recency sampling agrees with a brute-force recomputation from the rows."""
+    ids = buffer.policy_ids[: buffer.size()]
+    held = np.unique(ids)
+    # FIFO: the held policies are the newest ones, ages 1..M
+    by_age = held[np.argsort(-buffer.bank.births[held])]
+    np.testing.assert_array_equal(buffer.bank.n_added - buffer.bank.births[by_age], np.arange(1, len(held) + 1))
+    np.testing.assert_array_equal(buffer._policies_of_age(np.arange(1, len(held) + 1)), by_age)
+    for policy_id in held:
+        n_rows = buffer.bank.ref_counts[policy_id]
+        rows = buffer._policy_rows(np.full(n_rows, policy_id), np.arange(n_rows))
+        np.testing.assert_array_equal(np.sort(rows), np.flatnonzero(ids == policy_id))
+
+
+def reference_probabilities(buffer: PolicyReplayBuffer) -> np.ndarray:
+    """Probability of each row under recency sampling, computed over all rows with ``np.unique``."""
+    row_births = buffer.bank.births[buffer.policy_ids[: buffer.size()]]
+    births, inverse, counts = np.unique(row_births, return_inverse=True, return_counts=True)
+    policy_weight = (1.0 / (buffer.bank.n_added - births)) ** buffer.recency_exponent
+    row_weight = (policy_weight / counts)[inverse]
+    return row_weight / row_weight.sum()
+
+
+def assert_samples_follow(buffer: PolicyReplayBuffer, probabilities: np.ndarray, n_samples: int = 200_000) -> None:
+    """Chi-square test of sampled rows against ``probabilities``, at a level far below any flaky one."""
+    indices = buffer.sample_indices(n_samples)
+    assert indices.min() >= 0 and indices.max() < len(probabilities)
+    counts = np.bincount(indices, minlength=len(probabilities))
+    expected = n_samples * probabilities
+    statistic = np.sum((counts - expected) ** 2 / expected)
+    dof = len(probabilities) - 1
+    assert statistic < dof + 6 * np.sqrt(2 * dof), f"chi-square {statistic:.1f} with {dof} degrees of freedom"
+
+
+# Buffer size and episode lengths, added in order
+RECENCY_LAYOUTS = {
+    "not_full": (60, [5, 12, 3, 20]),
+    # The 4th policy wraps around; the 1st keeps its last 5 rows
+    "wrapped_partial_eviction": (50, [20, 15, 7, 18, 5]),
+    # The 2nd policy keeps its last 30 rows from position 4 on (wrapping), then loses 9 of them
+    "longer_than_buffer": (30, [4, 45, 6, 3]),
+    "one_row_per_policy": (40, [1] * 90),
+}
+
+
+def recency_buffer(layout: str) -> PolicyReplayBuffer:
+    buffer_size, lengths = RECENCY_LAYOUTS[layout]
+    buffer = PolicyReplayBuffer(buffer_size, FIELDS, N_PARAMS, recency_exponent=1.1)
+    for value, length in enumerate(lengths):
+        buffer.add(*episode(value, length))
+    return buffer
+
+
 def test_each_policy_stored_once():
     buffer = PolicyReplayBuffer(100, FIELDS, N_PARAMS)
     for value in range(3):
@@ -89,6 +142,85 @@ def test_recency_sampling_prefers_new_policies():
     weights = (1.0 / np.arange(10, 0, -1)) ** 1.1
     # Probability by policy, not by row: the long newest episode gets its policy's share only
     np.testing.assert_allclose(frequencies, weights / weights.sum(), atol=0.015)
+
+
+@pytest.mark.parametrize("layout", sorted(RECENCY_LAYOUTS))
+def test_recency_sampling_matches_reference(layout):
+    np.random.seed(0)
+    buffer = recency_buffer(layout)
+    check_index(buffer)
+    assert_samples_follow(buffer, reference_probabilities(buffer))
+
+
+def test_recency_layouts_cover_edge_cases():
+    buffer = recency_buffer("wrapped_partial_eviction")
+    oldest = buffer.policy_ids[buffer.pos]
+    assert 0 < buffer.bank.ref_counts[oldest] < 20
+    assert buffer.policy_ids[0] == buffer.policy_ids[buffer.size() - 1] != oldest
+    buffer = recency_buffer("longer_than_buffer")
+    assert buffer.n_policies == 3 and buffer.bank.ref_counts[buffer.policy_ids[buffer.pos]] == 21
+
+
+def test_recency_sampling_with_random_episodes():
+    np.random.seed(1)
+    rng = np.random.default_rng(1)
+    buffer = PolicyReplayBuffer(37, FIELDS, N_PARAMS, recency_exponent=0.7)
+    for value in range(500):
+        # Mostly short episodes, some longer than the buffer
+        length = int(rng.integers(1, 80)) if value % 25 == 0 else int(rng.integers(1, 12))
+        buffer.add(*episode(value, length))
+        check_index(buffer)
+        if value % 100 == 50:
+            buffer = pickle.loads(pickle.dumps(buffer))
+            check_index(buffer)
+        if value % 50 == 0:
+            assert_samples_follow(buffer, reference_probabilities(buffer), n_samples=50_000)
+
+
+@pytest.mark.parametrize("layout", sorted(RECENCY_LAYOUTS))
+def test_recency_pickle_round_trip(layout):
+    np.random.seed(2)
+    buffer = recency_buffer(layout)
+    state = buffer.__getstate__()
+    assert not set(PolicyReplayBuffer._DERIVED) & set(state)
+    # The empty tail of a buffer that is not full is not pickled
+    assert len(state["policy_ids"]) == buffer.size()
+    restored = pickle.loads(pickle.dumps(buffer))
+    check_index(restored)
+    assert_samples_follow(restored, reference_probabilities(buffer))
+    for value in range(100, 110):
+        buffer.add(*episode(value, 4))
+        restored.add(*episode(value, 4))
+    np.testing.assert_array_equal(restored.policy_ids, buffer.policy_ids)
+    check_index(restored)
+    assert_samples_follow(restored, reference_probabilities(buffer))
+
+
+@pytest.mark.parametrize("layout", sorted(RECENCY_LAYOUTS))
+def test_recency_sampling_from_old_pickle(layout):
+    np.random.seed(3)
+    buffer = recency_buffer(layout)
+    # As pickled before the per-policy bookkeeping: no derived fields, a row CDF reset to None
+    state = pickle.loads(pickle.dumps({**buffer.__getstate__(), "_recency_cdf": None}))
+    restored = PolicyReplayBuffer.__new__(PolicyReplayBuffer)
+    restored.__setstate__(state)
+    assert not hasattr(restored, "_recency_cdf")
+    check_index(restored)
+    assert_samples_follow(restored, reference_probabilities(buffer))
+    restored.add(*episode(100, 7))
+    check_consistent(restored)
+    check_index(restored)
+    assert_samples_follow(restored, reference_probabilities(restored))
+
+
+def test_uniform_sampling_draws_are_unchanged():
+    buffer = PolicyReplayBuffer(50, FIELDS, N_PARAMS)
+    for value, length in enumerate([20, 15, 30]):
+        buffer.add(*episode(value, length))
+    np.random.seed(4)
+    indices = buffer.sample_indices(64)
+    np.random.seed(4)
+    np.testing.assert_array_equal(indices, np.random.randint(0, 50, size=64))
 
 
 def test_nbytes_counts_rows_and_bank():

@@ -35,8 +35,12 @@ class PolicyReplayBuffer:
     :param n_params: Length of a policy parameter vector
     :param device: Device of sampled tensors
     :param recency_exponent: If set, policies are sampled with probability proportional to
-        ``(1 / age) ** recency_exponent`` (age 1 = the newest policy) instead of uniformly over rows
+        ``(1 / age) ** recency_exponent`` (age 1 = the newest policy) instead of uniformly over rows,
+        and rows uniformly within their policy
     """
+
+    # Derived from the rows and the bank: not pickled, rebuilt on loading
+    _DERIVED = ("_first_row", "_n_rows_added", "_policy_of_birth", "_age_cumsum")
 
     def __init__(
         self,
@@ -57,7 +61,14 @@ class PolicyReplayBuffer:
         self.policy_ids = np.empty(0, dtype=np.int64)
         self.pos = 0
         self.full = False
-        self._recency_cdf: Optional[np.ndarray] = None
+        # Ring position of each policy's first row and its number of rows when it was added: its
+        # remaining rows (``bank.ref_counts``) are the last ones, since eviction starts at the oldest
+        self._first_row = np.zeros(0, dtype=np.int64)
+        self._n_rows_added = np.zeros(0, dtype=np.int64)
+        # The buffer is FIFO, so it holds the newest ``n_policies`` policies: ids by birth modulo its length
+        self._policy_of_birth = np.zeros(0, dtype=np.int64)
+        # Cumulative sums of (1 / age) ** recency_exponent for ages 1, 2, ...
+        self._age_cumsum = np.zeros(0, dtype=np.float64)
 
     def size(self) -> int:
         """:return: Number of rows held"""
@@ -87,6 +98,81 @@ class PolicyReplayBuffer:
         policy_ids[:held] = self.policy_ids
         self.policy_ids = policy_ids
 
+    def _index_births(self, length: int) -> None:
+        """
+        Rebuild the birth -> policy id ring from the bank.
+
+        :param length: Length of the ring (at least the number of held policies)
+        """
+        held = np.flatnonzero(self.bank.ref_counts)
+        self._policy_of_birth = np.zeros(length, dtype=np.int64)
+        self._policy_of_birth[self.bank.births[held] % length] = held
+
+    def _index_policy(self, policy_id: int, first_row: int, n_rows: int) -> None:
+        """
+        Record a policy that was just added.
+
+        :param policy_id: Its id
+        :param first_row: Ring position of its first row
+        :param n_rows: Its number of rows
+        """
+        if len(self._first_row) < self.bank.capacity:
+            extra = np.zeros(self.bank.capacity - len(self._first_row), dtype=np.int64)
+            self._first_row = np.concatenate([self._first_row, extra])
+            self._n_rows_added = np.concatenate([self._n_rows_added, extra])
+        self._first_row[policy_id] = first_row
+        self._n_rows_added[policy_id] = n_rows
+        if self.bank.n_policies > len(self._policy_of_birth):
+            # Geometric growth: amortised constant cost per policy
+            self._index_births(min(self.buffer_size, max(2 * len(self._policy_of_birth), self.bank.n_policies)))
+        else:
+            self._policy_of_birth[self.bank.births[policy_id] % len(self._policy_of_birth)] = policy_id
+
+    def _rebuild_index(self) -> None:
+        """Rebuild the per-policy bookkeeping from ``policy_ids``, ``pos``, ``full`` and the bank."""
+        size = self.size()
+        self._first_row = np.zeros(self.bank.capacity, dtype=np.int64)
+        self._n_rows_added = np.zeros(self.bank.capacity, dtype=np.int64)
+        # Rows from the oldest on, where each policy's first remaining row comes first
+        oldest = self.pos if self.full else 0
+        ids, first = np.unique(np.roll(self.policy_ids[:size], -oldest), return_index=True)
+        self._first_row[ids] = (oldest + first) % self.buffer_size
+        self._n_rows_added[ids] = self.bank.ref_counts[ids]
+        self._index_births(self.bank.n_policies)
+        self._age_cumsum = np.zeros(0, dtype=np.float64)
+
+    def _policies_of_age(self, ages: np.ndarray) -> np.ndarray:
+        """
+        :param ages: Ages of held policies (1 = the newest)
+        :return: Their ids
+        """
+        births = self.bank.n_added - ages
+        return self._policy_of_birth[births % len(self._policy_of_birth)]
+
+    def _policy_rows(self, policy_ids: np.ndarray, offsets: np.ndarray) -> np.ndarray:
+        """
+        :param policy_ids: Ids of held policies
+        :param offsets: Index of a row among each policy's remaining rows (0 = the oldest)
+        :return: Ring positions of those rows
+        """
+        evicted = self._n_rows_added[policy_ids] - self.bank.ref_counts[policy_ids]
+        return (self._first_row[policy_ids] + evicted + offsets) % self.buffer_size
+
+    def _sample_ages(self, batch_size: int, exponent: float) -> np.ndarray:
+        """
+        :param batch_size: Number of draws
+        :param exponent: The recency exponent (the buffer's, which the cached sums use)
+        :return: Ages of held policies drawn with probability proportional to ``(1 / age) ** exponent``
+        """
+        n_policies = self.bank.n_policies
+        if len(self._age_cumsum) < n_policies:
+            # Geometric growth: amortised constant cost per policy
+            length = min(self.buffer_size, max(2 * len(self._age_cumsum), n_policies))
+            self._age_cumsum = np.cumsum((1.0 / np.arange(1, length + 1)) ** exponent)
+        cumsum = self._age_cumsum[:n_policies]
+        draws = np.random.random_sample(batch_size) * cumsum[-1]
+        return np.minimum(np.searchsorted(cumsum, draws, side="right"), n_policies - 1) + 1
+
     def add(self, policy_params: np.ndarray, rows: dict[str, np.ndarray]) -> int:
         """
         Add the rows earned by one policy. If there are more rows than ``buffer_size``, the last
@@ -111,7 +197,7 @@ class PolicyReplayBuffer:
         for name, values in rows.items():
             self.data[name][positions] = values[skip:]
         self.policy_ids[positions] = policy_id
-        self._recency_cdf = None
+        self._index_policy(policy_id, self.pos, n_rows)
         self.full = self.full or self.pos + n_rows >= self.buffer_size
         self.pos = (self.pos + n_rows) % self.buffer_size
         return policy_id
@@ -126,15 +212,11 @@ class PolicyReplayBuffer:
             raise RuntimeError("Cannot sample from an empty replay buffer")
         if self.recency_exponent is None:
             return np.random.randint(0, size, size=batch_size)
-        if self._recency_cdf is None:
-            # A policy of age a (1 = newest) has weight (1 / a)^k, shared evenly by its rows
-            row_births = self.bank.births[self.policy_ids[:size]]
-            births, inverse, counts = np.unique(row_births, return_inverse=True, return_counts=True)
-            policy_weight = (1.0 / (self.bank.n_added - births)) ** self.recency_exponent
-            cdf = np.cumsum((policy_weight / counts)[inverse])
-            self._recency_cdf = cdf / cdf[-1]
-        indices = np.searchsorted(self._recency_cdf, np.random.random_sample(batch_size), side="right")
-        return np.minimum(indices, size - 1)
+        # A policy of age a (1 = newest) has weight (1 / a)^k, shared evenly by its remaining rows
+        policy_ids = self._policies_of_age(self._sample_ages(batch_size, self.recency_exponent))
+        n_rows = self.bank.ref_counts[policy_ids]
+        offsets = np.minimum((np.random.random_sample(batch_size) * n_rows).astype(np.int64), n_rows - 1)
+        return self._policy_rows(policy_ids, offsets)
 
     def sample_data(self, batch_size: int, names: tuple[str, ...]) -> dict[str, th.Tensor]:
         """
@@ -169,5 +251,12 @@ class PolicyReplayBuffer:
         size = self.size()
         state["data"] = {name: array[:size].copy() for name, array in self.data.items()}
         state["policy_ids"] = self.policy_ids[:size].copy()
-        state["_recency_cdf"] = None
+        for name in self._DERIVED:
+            del state[name]
         return state
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        # Buffers pickled before the per-policy bookkeeping carry a row CDF instead
+        state.pop("_recency_cdf", None)
+        self.__dict__.update(state)
+        self._rebuild_index()
