@@ -294,6 +294,15 @@ TABLE5_EMBEDDINGS = {
     "fingerprint": {"buffer_size": "2000000"},
 }
 
+# Candidates for working defaults, on the dev seeds: observation statistics gathered over 10 warm-up episodes of
+# fresh networks and frozen inside the algorithm (so every stored policy keeps its meaning), standardised Monte
+# Carlo targets; then the same with a tenfold actor learning rate, against an actor too slow for a 1M budget
+INTERNAL_NORMALIZATION = {"normalize_obs": "True", "warmup_episodes": "10", "normalize_targets": "True"}
+DEFAULT_CANDIDATES = {
+    "norm_warmup": INTERNAL_NORMALIZATION,
+    "norm_warmup-lr1e-3": {**INTERNAL_NORMALIZATION, "learning_rate": "1e-3"},
+}
+
 ZOO_PENDULUM_BUDGETS = {"td3": 20_000, "ddpg": 20_000, "sac": 20_000, "ppo": 100_000, "ars": 2_000_000}
 
 SUITES: dict[str, list[Spec]] = {
@@ -315,6 +324,9 @@ SUITES: dict[str, list[Spec]] = {
     # On the best comparing variant (State PCAC at the thesis's settings does not learn by 1M here); one and four
     # actors are runs of ablation-comparing-2M; eight on 5 seeds, as a candidate for the Pendulum target
     "ablation-actors": [best_comparing_2m(n, seeds=5 if n in (1, 4, 8) else 3) for n in (1, 2, 4, 8, 16)],
+    "defaults-pendulum": [
+        Spec(PENDULUM, "pcac", 1_000_000, label=f"pcac-{name}", params=params, seeds=3) for name, params in DEFAULT_CANDIDATES.items()
+    ],
     "ablation-pcac": [
         Spec(PENDULUM, "pcac", 1_000_000, seeds=3),
         *(Spec(PENDULUM, "pcac", 1_000_000, label=f"pcac-{name}", params=params, seeds=3) for name, params in PCAC_CHANGES.items()),

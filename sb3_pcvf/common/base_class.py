@@ -36,6 +36,8 @@ from sb3_pcvf.common.save_util import atomic_write, check_saved_class
 SelfBasePCVF = TypeVar("SelfBasePCVF", bound="BasePCVF")
 
 REPLAY_SAMPLINGS = ("uniform", "recency")
+# Options added after models were first saved, with the value that reproduces the older behaviour
+OPTIONS_ADDED_SINCE = {"normalize_obs": False, "warmup_episodes": 0, "_warmup_episodes_done": 0}
 
 
 class Rollout(NamedTuple):
@@ -134,6 +136,10 @@ class BasePCVF(BaseAlgorithm):
     :param epsilon: Probability of exploring with the unperturbed actor
     :param random_policy_prob: Probability of exploring with a freshly initialised network
     :param n_actors: Number of actors sharing the critic (thesis 5.3)
+    :param normalize_obs: Standardise the observations the policies see, with statistics of the
+        warm-up episodes frozen from then on (see :class:`~sb3_pcvf.common.normalization.ObservationNormalizer`)
+    :param warmup_episodes: Episodes of freshly initialised networks collected before the first
+        update (at least 1 with ``normalize_obs``)
     :param replay_sampling: ``"uniform"`` over rows, or ``"recency"``: policies weighted by
         ``(1 / age) ** recency_exponent``, rows uniform within a policy
     :param recency_exponent: Exponent of recency-weighted sampling
@@ -165,6 +171,8 @@ class BasePCVF(BaseAlgorithm):
         epsilon: float,
         random_policy_prob: float,
         n_actors: int = 1,
+        normalize_obs: bool = False,
+        warmup_episodes: int = 0,
         replay_sampling: str = "uniform",
         recency_exponent: float = 1.1,
         policy_kwargs: Optional[dict[str, Any]] = None,
@@ -179,7 +187,11 @@ class BasePCVF(BaseAlgorithm):
             buffer_size=buffer_size, batch_size=batch_size, n_actors=n_actors, recency_exponent=recency_exponent
         ).items():
             check_positive(name, value)
-        for name, value in dict(critic_steps=critic_steps, actor_steps=actor_steps).items():
+        if normalize_obs and warmup_episodes < 1:
+            raise ValueError(
+                f"normalize_obs needs warmup_episodes >= 1 (its statistics come from the warm-up), got {warmup_episodes!r}"
+            )
+        for name, value in dict(critic_steps=critic_steps, actor_steps=actor_steps, warmup_episodes=warmup_episodes).items():
             if value < 0:
                 raise ValueError(f"{name} must be >= 0, got {value!r}")
         if not 0.0 <= gamma <= 1.0:
@@ -209,6 +221,9 @@ class BasePCVF(BaseAlgorithm):
         self.epsilon = epsilon
         self.random_policy_prob = random_policy_prob
         self.n_actors = n_actors
+        self.normalize_obs = normalize_obs
+        self.warmup_episodes = warmup_episodes
+        self._warmup_episodes_done = 0
         self.replay_sampling = replay_sampling
         self.recency_exponent = recency_exponent
         self.pinned_actor: Optional[int] = None
@@ -312,6 +327,7 @@ class BasePCVF(BaseAlgorithm):
             self.lr_schedule,
             critic_learning_rate=self.critic_lr_schedule(1.0),
             n_actors=self.n_actors,
+            normalize_obs=self.normalize_obs,
             **self._policy_options(),
             **self.policy_kwargs,
         ).to(self.device)
@@ -474,7 +490,11 @@ class BasePCVF(BaseAlgorithm):
         :param kwargs: Attributes to change on the loaded model
         :return: The loaded model
         """
-        check_saved_class(path, cls)
+        data = check_saved_class(path, cls)
+        for name, value in OPTIONS_ADDED_SINCE.items():
+            if data is not None and name not in data:
+                # A model saved before the option existed trained without it
+                kwargs.setdefault(name, value)
         try:
             return super().load(path, env, device, custom_objects, print_system_info, force_reset, **kwargs)
         except (zipfile.BadZipFile, EOFError, pickle.UnpicklingError, RuntimeError) as error:
@@ -532,6 +552,46 @@ class BasePCVF(BaseAlgorithm):
         configure_cpu_for_training()
         return total_timesteps, callback
 
+    @property
+    def in_warmup(self) -> bool:
+        """Whether the warm-up episodes are still being collected (no update yet)."""
+        return self._warmup_episodes_done < self.warmup_episodes
+
+    def _end_warmup(self) -> None:
+        """
+        Freeze the observation statistics and rewrite what the warm-up stored in their space: the
+        buffer's states, its policies, and the rollouts under way.
+        """
+        normalizer = self.policy.obs_normalizer
+        if normalizer is None or normalizer.is_frozen:
+            return
+        assert self._env_rollouts is not None
+        normalizer.freeze()
+
+        def fold(params: np.ndarray) -> np.ndarray:
+            return normalizer.fold_into_policies(self.functional_policy, params)
+
+        self.replay_buffer.rewrite(("obs", "next_obs"), normalizer.normalize_numpy, fold)
+        for rollout in self._env_rollouts:
+            rollout.params = fold(rollout.params[None])[0]
+            rollout.obs = list(normalizer.normalize_numpy(np.asarray(rollout.obs)))
+        self._rollout_layers = None
+
+    def _policy_input(self, obs: np.ndarray, update: bool = False) -> np.ndarray:
+        """
+        :param obs: Observations from the env
+        :param update: Whether to add them to the warm-up statistics
+        :return: The observations as the exploration policies see them (normalised once the statistics are frozen)
+        """
+        normalizer = self.policy.obs_normalizer
+        if normalizer is None:
+            return obs
+        if not normalizer.is_frozen:
+            if update:
+                normalizer.update(obs)
+            return obs
+        return normalizer.normalize_numpy(obs)
+
     def _new_env_rollout(self, episode: Optional[_EnvRollout] = None) -> _EnvRollout:
         """
         :param episode: The rollout that handed over within its episode (None: a new episode, explored
@@ -539,10 +599,13 @@ class BasePCVF(BaseAlgorithm):
         :return: A new exploration policy for an env
         """
         actor_index = int(np.random.randint(self.n_actors)) if episode is None else episode.episode_actor
-        with th.no_grad():
-            exploration = self.explorer(self.policy.actors[actor_index].params)
-        params = exploration.params.cpu().numpy()
-        made_from = None if exploration.fresh else actor_index
+        if self.in_warmup:
+            params, made_from = self.functional_policy.init_params(1)[0].numpy(), None
+        else:
+            with th.no_grad():
+                exploration = self.explorer(self.policy.actors[actor_index].params)
+            params = exploration.params.cpu().numpy()
+            made_from = None if exploration.fresh else actor_index
         if episode is None:
             return _EnvRollout(params, made_from, actor_index)
         episode_return = episode.episode_return + float(np.sum(episode.rewards))
@@ -592,8 +655,8 @@ class BasePCVF(BaseAlgorithm):
         :return: False if the callback asked to stop
         """
         assert self.env is not None and self._env_rollouts is not None
-        obs = self._last_obs
-        assert isinstance(obs, np.ndarray)
+        assert isinstance(self._last_obs, np.ndarray)
+        obs = self._policy_input(self._last_obs, update=True)
         if self._rollout_layers is None:
             # The envs' exploration policies as one batch: rebuilt only when one of them changes
             explore_params = np.stack([rollout.params for rollout in self._env_rollouts])
@@ -609,11 +672,14 @@ class BasePCVF(BaseAlgorithm):
             rollout.rewards.append(float(rewards[index]))
             if dones[index]:
                 truncated = infos[index].get("TimeLimit.truncated", False)
-                self._store_env_rollout(index, infos[index]["terminal_observation"], not truncated, True)
+                final_obs = self._policy_input(infos[index]["terminal_observation"])
+                self._store_env_rollout(index, final_obs, not truncated, True)
                 finished.append(index)
             elif segment_length is not None and len(rollout.rewards) >= segment_length:
-                self._store_env_rollout(index, new_obs[index], False, False)
+                self._store_env_rollout(index, self._policy_input(new_obs[index]), False, False)
                 finished.append(index)
+        if finished and not self.in_warmup:
+            self._end_warmup()
         self._last_obs = new_obs
         callback.update_locals(locals())
         continue_training = callback.on_step()
@@ -621,13 +687,14 @@ class BasePCVF(BaseAlgorithm):
         self._update_current_progress_remaining(self.num_timesteps, self._total_timesteps)
         if not finished:
             return continue_training
-        if continue_training:
+        train = continue_training and not self.in_warmup
+        if train:
             callback.on_rollout_end()
         for index in finished:
-            if continue_training:
+            if train:
                 self.train()
             self._next_env_rollout(index, bool(dones[index]), log_interval)
-        if continue_training:
+        if train:
             callback.on_rollout_start()
         return continue_training
 
@@ -655,6 +722,8 @@ class BasePCVF(BaseAlgorithm):
         self._store_rollout(rollout)
         if episode_end:
             self._record_episode_return(env_rollout)
+            if self.in_warmup:
+                self._warmup_episodes_done += 1
 
     def _next_env_rollout(self, env_index: int, episode_end: bool, log_interval: Optional[int]) -> None:
         """

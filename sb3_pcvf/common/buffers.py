@@ -1,6 +1,6 @@
 """Replay buffer whose rows refer to policies stored once in a :class:`PolicyBank`."""
 
-from typing import Any, NamedTuple, Optional, Union
+from typing import Any, Callable, NamedTuple, Optional, Union
 
 import numpy as np
 import torch as th
@@ -201,6 +201,27 @@ class PolicyReplayBuffer:
         self.full = self.full or self.pos + n_rows >= self.buffer_size
         self.pos = (self.pos + n_rows) % self.buffer_size
         return policy_id
+
+    def rewrite(
+        self,
+        fields: tuple[str, ...],
+        transform_rows: Callable[[np.ndarray], np.ndarray],
+        transform_policies: Callable[[np.ndarray], np.ndarray],
+    ) -> None:
+        """
+        Rewrite what the buffer holds in place (for example into another observation space).
+
+        :param fields: Fields of the rows to rewrite (those the buffer does not have are skipped)
+        :param transform_rows: Maps an array of field values ``(n_rows, *shape)`` to its new values
+        :param transform_policies: Maps parameter vectors ``(n_policies, P)`` to their new values
+        """
+        size = self.size()
+        for name in fields:
+            if name in self.data and size > 0:
+                self.data[name][:size] = transform_rows(self.data[name][:size])
+        held = np.flatnonzero(self.bank.ref_counts)
+        if len(held):
+            self.bank.params[held] = transform_policies(self.bank.params[held])
 
     def sample_indices(self, batch_size: int) -> np.ndarray:
         """

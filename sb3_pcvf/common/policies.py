@@ -10,6 +10,7 @@ from torch import nn
 
 from sb3_pcvf.common.critics import PolicyConditionedCritic
 from sb3_pcvf.common.functional_policy import FunctionalPolicy
+from sb3_pcvf.common.normalization import ObservationNormalizer
 from sb3_pcvf.embeddings import PolicyEmbedding, make_embedding
 
 VALUE_INPUTS = ("state", "start_state", "state_action")
@@ -50,6 +51,8 @@ class PCVFPolicy(BasePolicy):
     :param embedding: Name of the policy embedding (see ``sb3_pcvf.embeddings.EMBEDDINGS``)
     :param embedding_kwargs: Options of the embedding
     :param n_actors: Number of actors
+    :param normalize_obs: Whether actors see observations standardised by an
+        :class:`~sb3_pcvf.common.normalization.ObservationNormalizer` (``predict`` applies it)
     :param optimizer_class: Optimizer of actors and critic
     :param optimizer_kwargs: Its options; with Adam on CPU, ``fused=True`` unless given
     """
@@ -65,6 +68,7 @@ class PCVFPolicy(BasePolicy):
         embedding: str = "fingerprint",
         embedding_kwargs: Optional[dict[str, Any]] = None,
         n_actors: int = 1,
+        normalize_obs: bool = False,
         optimizer_class: type[th.optim.Optimizer] = th.optim.Adam,
         optimizer_kwargs: Optional[dict[str, Any]] = None,
     ) -> None:
@@ -89,6 +93,7 @@ class PCVFPolicy(BasePolicy):
         self.embedding_name = embedding
         self.embedding_kwargs = embedding_kwargs
         self.n_actors = n_actors
+        self.normalize_obs = normalize_obs
         self.critic_learning_rate = critic_learning_rate
         self.functional_policy = FunctionalPolicy(
             int(observation_space.shape[0]), int(action_space.shape[0]), net_arch["pi"]
@@ -105,6 +110,7 @@ class PCVFPolicy(BasePolicy):
         )
         # Index of the actor used by predict(); a buffer so that it is saved with the policy
         self.register_buffer("active_actor", th.zeros((), dtype=th.long))
+        self.obs_normalizer = ObservationNormalizer(self.functional_policy.obs_dim) if self.normalize_obs else None
 
     def make_critic(self, embedding: PolicyEmbedding) -> nn.Module:
         """
@@ -138,6 +144,7 @@ class PCVFPolicy(BasePolicy):
                 embedding=self.embedding_name,
                 embedding_kwargs=self.embedding_kwargs,
                 n_actors=self.n_actors,
+                normalize_obs=self.normalize_obs,
                 optimizer_class=self.optimizer_class,
                 optimizer_kwargs=self.optimizer_kwargs,
                 lr_schedule=self._dummy_schedule,
@@ -150,4 +157,7 @@ class PCVFPolicy(BasePolicy):
 
     def _predict(self, observation: PyTorchObs, deterministic: bool = True) -> th.Tensor:
         # The actors are deterministic: exploration happens in parameter space during training
-        return self.actor(observation.float())  # type: ignore[union-attr]
+        obs = observation.float()  # type: ignore[union-attr]
+        if self.obs_normalizer is not None:
+            obs = self.obs_normalizer(obs)
+        return self.actor(obs)

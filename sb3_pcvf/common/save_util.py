@@ -6,7 +6,7 @@ import pathlib
 import zipfile
 from collections.abc import Iterator
 from contextlib import contextmanager
-from typing import Union
+from typing import Any, Optional, Union
 
 from stable_baselines3.common.save_util import json_to_data
 
@@ -45,7 +45,7 @@ def atomic_write(path: Union[str, pathlib.Path], suffix: str) -> Iterator[pathli
         tmp_path.unlink(missing_ok=True)
 
 
-def check_saved_class(path: Union[str, pathlib.Path, io.BufferedIOBase], algorithm_class: type) -> None:
+def check_saved_class(path: Union[str, pathlib.Path, io.BufferedIOBase], algorithm_class: type) -> Optional[dict[str, Any]]:
     """
     Check, before loading, that ``path`` is a complete model zip saved by ``algorithm_class`` itself:
     the algorithms derive from one another (Comparing PCAC from PCAC, say) but their models are not
@@ -53,10 +53,11 @@ def check_saved_class(path: Union[str, pathlib.Path, io.BufferedIOBase], algorit
 
     :param path: The saved model (``.zip`` is tried when the path does not exist, as SB3 does)
     :param algorithm_class: The class asked to load it
+    :return: The saved attributes (None for a stream, which is not checked)
     :raises ValueError: If the file is not a readable model zip, or holds a model of another class
     """
     if isinstance(path, io.BufferedIOBase):
-        return
+        return None
     file_path = pathlib.Path(path)
     if not file_path.exists():
         file_path = final_path(file_path, "zip")
@@ -73,9 +74,10 @@ def check_saved_class(path: Union[str, pathlib.Path, io.BufferedIOBase], algorit
         policy_class = data["policy_class"]
         expected = algorithm_class.policy_aliases["MlpPolicy"]
         if isinstance(policy_class, type) and issubclass(policy_class, expected):
-            return
+            return data
         saved = f"another algorithm (policy class {getattr(policy_class, '__name__', policy_class)})"
     if saved != algorithm_class.__name__:
         raise ValueError(
             f"{path} holds a model saved by {saved}, not by {algorithm_class.__name__}: load it with the class that saved it"
         )
+    return data

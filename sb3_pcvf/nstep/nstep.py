@@ -57,6 +57,10 @@ class NStepPCAC(BootstrappedPCAC):
     :param epsilon: Probability of exploring with the unperturbed actor
     :param random_policy_prob: Probability of exploring with a freshly initialised network
     :param n_actors: Number of actors sharing the critic
+    :param normalize_obs: Standardise the observations the policies see, with statistics of the warm-up
+        episodes, frozen from then on
+    :param warmup_episodes: Episodes of freshly initialised networks collected before the first update
+        (at least 1 with ``normalize_obs``)
     :param replay_sampling: ``"uniform"`` or ``"recency"`` (policies weighted by ``(1 / age) ** recency_exponent``)
     :param recency_exponent: Exponent of recency-weighted sampling
     :param policy_kwargs: Extra arguments of the policy, e.g. ``net_arch=dict(pi=[64], vf=[512, 512, 512])``
@@ -87,6 +91,8 @@ class NStepPCAC(BootstrappedPCAC):
         epsilon: float = 0.0,
         random_policy_prob: float = 0.0,
         n_actors: int = 1,
+        normalize_obs: bool = False,
+        warmup_episodes: int = 0,
         replay_sampling: str = "uniform",
         recency_exponent: float = 1.1,
         policy_kwargs: Optional[dict[str, Any]] = None,
@@ -117,6 +123,8 @@ class NStepPCAC(BootstrappedPCAC):
             epsilon=epsilon,
             random_policy_prob=random_policy_prob,
             n_actors=n_actors,
+            normalize_obs=normalize_obs,
+            warmup_episodes=warmup_episodes,
             replay_sampling=replay_sampling,
             recency_exponent=recency_exponent,
             policy_kwargs=policy_kwargs,

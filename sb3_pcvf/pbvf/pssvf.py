@@ -38,6 +38,10 @@ class PSSVF(PCAC):
     :param epsilon: Probability of exploring with the unperturbed actor
     :param random_policy_prob: Probability of exploring with a freshly initialised network
     :param n_actors: Number of actors sharing the critic
+    :param normalize_obs: Standardise the observations the policies see, with statistics of the warm-up
+        episodes, frozen from then on
+    :param warmup_episodes: Episodes of freshly initialised networks collected before the first update
+        (at least 1 with ``normalize_obs``)
     :param normalize_targets: Standardise the episode returns with running statistics (the thesis code did)
     :param replay_sampling: ``"uniform"`` or ``"recency"`` (policies weighted by ``(1 / age) ** recency_exponent``)
     :param recency_exponent: Exponent of recency-weighted sampling
@@ -67,6 +71,8 @@ class PSSVF(PCAC):
         epsilon: float = 0.0,
         random_policy_prob: float = 0.0,
         n_actors: int = 1,
+        normalize_obs: bool = False,
+        warmup_episodes: int = 0,
         normalize_targets: bool = False,
         replay_sampling: str = "uniform",
         recency_exponent: float = 1.1,
@@ -95,6 +101,8 @@ class PSSVF(PCAC):
             epsilon=epsilon,
             random_policy_prob=random_policy_prob,
             n_actors=n_actors,
+            normalize_obs=normalize_obs,
+            warmup_episodes=warmup_episodes,
             normalize_targets=normalize_targets,
             replay_sampling=replay_sampling,
             recency_exponent=recency_exponent,

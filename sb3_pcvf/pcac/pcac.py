@@ -58,6 +58,10 @@ class PCAC(BasePCVF):
     :param epsilon: Probability of exploring with the unperturbed actor
     :param random_policy_prob: Probability of exploring with a freshly initialised network
     :param n_actors: Number of actors sharing the critic
+    :param normalize_obs: Standardise the observations the policies see, with statistics of the warm-up
+        episodes, frozen from then on
+    :param warmup_episodes: Episodes of freshly initialised networks collected before the first update
+        (at least 1 with ``normalize_obs``)
     :param normalize_targets: Standardise the Monte Carlo targets with running statistics of all
         targets stored so far (SB3's ``RunningMeanStd``): the critic predicts standardised returns; the
         actor's objective only changes by a positive scale
@@ -92,6 +96,8 @@ class PCAC(BasePCVF):
         epsilon: float = 0.0,
         random_policy_prob: float = 0.0,
         n_actors: int = 1,
+        normalize_obs: bool = False,
+        warmup_episodes: int = 0,
         normalize_targets: bool = False,
         replay_sampling: str = "uniform",
         recency_exponent: float = 1.1,
@@ -125,6 +131,8 @@ class PCAC(BasePCVF):
             epsilon=epsilon,
             random_policy_prob=random_policy_prob,
             n_actors=n_actors,
+            normalize_obs=normalize_obs,
+            warmup_episodes=warmup_episodes,
             replay_sampling=replay_sampling,
             recency_exponent=recency_exponent,
             policy_kwargs=policy_kwargs,
