@@ -16,7 +16,7 @@ from stable_baselines3 import TD3
 from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.env_util import make_vec_env
 
-from sb3_pcvf import PCAC, PSSVF, ComparingPCAC, NStepPCAC
+from sb3_pcvf import PCAC, PSSVF, PSVF, ComparingPCAC, NStepPCAC
 
 TINY = dict(policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16])), critic_steps=2, actor_steps=2)
 ROOT = Path(__file__).resolve().parent.parent
@@ -24,12 +24,22 @@ ROOT = Path(__file__).resolve().parent.parent
 
 @pytest.mark.parametrize(
     "saver, loader",
-    [(ComparingPCAC, PCAC), (PCAC, ComparingPCAC), (PCAC, NStepPCAC), (PSSVF, PCAC), (NStepPCAC, PSSVF)],
+    [(ComparingPCAC, PCAC), (PCAC, ComparingPCAC), (PCAC, NStepPCAC), (PCAC, PSSVF), (NStepPCAC, PSSVF), (NStepPCAC, PSVF)],
 )
 def test_loading_a_zip_of_another_class_is_a_clear_error(tmp_path, saver, loader):
     saver("MlpPolicy", "Pendulum-v1", **TINY).save(tmp_path / "model")
     with pytest.raises(ValueError, match=f"saved by {saver.__name__}, not by {loader.__name__}"):
         loader.load(tmp_path / "model")
+
+
+def test_the_general_class_loads_its_presets(tmp_path):
+    # PSSVF is Start State PCAC with other defaults: the same model
+    model = PSSVF("MlpPolicy", "Pendulum-v1", **TINY, seed=0)
+    model.save(tmp_path / "pssvf")
+    obs = np.stack([model.observation_space.sample() for _ in range(4)])
+    loaded = PCAC.load(tmp_path / "pssvf")
+    assert loaded.value_input == "start_state"
+    np.testing.assert_array_equal(loaded.predict(obs)[0], model.predict(obs)[0])
 
 
 def test_loading_an_sb3_zip_is_a_clear_error(tmp_path):

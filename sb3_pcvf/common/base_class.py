@@ -467,6 +467,21 @@ class BasePCVF(BaseAlgorithm):
             super().save(tmp_path, exclude, include)
 
     @classmethod
+    def _loadable_class_names(cls) -> set[str]:
+        """
+        :return: Names of the classes whose models this class loads: itself, and the presets derived from
+            it that keep its policy (only defaults or a fixed option differ, as PSSVF from PCAC)
+        """
+        names = {cls.__name__}
+        pending = list(cls.__subclasses__())
+        while pending:
+            subclass = pending.pop()
+            pending.extend(subclass.__subclasses__())
+            if subclass.policy_aliases == cls.policy_aliases:
+                names.add(subclass.__name__)
+        return names
+
+    @classmethod
     def load(  # type: ignore[override]
         cls: type[SelfBasePCVF],
         path: Union[str, pathlib.Path, io.BufferedIOBase],
@@ -490,7 +505,7 @@ class BasePCVF(BaseAlgorithm):
         :param kwargs: Attributes to change on the loaded model
         :return: The loaded model
         """
-        data = check_saved_class(path, cls)
+        data = check_saved_class(path, cls, cls._loadable_class_names())
         for name, value in OPTIONS_ADDED_SINCE.items():
             if data is not None and name not in data:
                 # A model saved before the option existed trained without it

@@ -45,14 +45,17 @@ def atomic_write(path: Union[str, pathlib.Path], suffix: str) -> Iterator[pathli
         tmp_path.unlink(missing_ok=True)
 
 
-def check_saved_class(path: Union[str, pathlib.Path, io.BufferedIOBase], algorithm_class: type) -> Optional[dict[str, Any]]:
+def check_saved_class(
+    path: Union[str, pathlib.Path, io.BufferedIOBase], algorithm_class: type, accepted: set[str]
+) -> Optional[dict[str, Any]]:
     """
-    Check, before loading, that ``path`` is a complete model zip saved by ``algorithm_class`` itself:
-    the algorithms derive from one another (Comparing PCAC from PCAC, say) but their models are not
-    interchangeable.
+    Check, before loading, that ``path`` is a complete model zip saved by one of the ``accepted``
+    classes: the algorithms derive from one another (Comparing PCAC from PCAC, say) but their models
+    are not all interchangeable.
 
     :param path: The saved model (``.zip`` is tried when the path does not exist, as SB3 does)
     :param algorithm_class: The class asked to load it
+    :param accepted: Names of the classes whose models it can load
     :return: The saved attributes (None for a stream, which is not checked)
     :raises ValueError: If the file is not a readable model zip, or holds a model of another class
     """
@@ -76,7 +79,7 @@ def check_saved_class(path: Union[str, pathlib.Path, io.BufferedIOBase], algorit
         if isinstance(policy_class, type) and issubclass(policy_class, expected):
             return data
         saved = f"another algorithm (policy class {getattr(policy_class, '__name__', policy_class)})"
-    if saved != algorithm_class.__name__:
+    if saved not in accepted:
         raise ValueError(
             f"{path} holds a model saved by {saved}, not by {algorithm_class.__name__}: load it with the class that saved it"
         )
