@@ -37,7 +37,7 @@ BOOTSTRAP_REPS = 2000
 # The run sets of HalfCheetah PCVF runs that the headline ratio against TD3 takes its best variant from
 HALFCHEETAH_SUITES = ("halfcheetah", "ablation-halfcheetah")
 ZOO = "rl-zoo3 benchmark.md"
-# Published figures (/work/shared/ANCHORS.md); "about" figures are read off the thesis's plots (+/- 100)
+# Published figures, with their sources; "about" figures are read off the thesis's plots (+/- 100)
 PUBLISHED: dict[tuple[str, str], str] = {
     ("Pendulum-v1", "td3"): f"-151.9 +/- 90.2 @ 20k ({ZOO})",
     ("Pendulum-v1", "ddpg"): f"-152.1 +/- 94.3 @ 20k ({ZOO}); -151 (thesis 5.4, v0)",
@@ -61,7 +61,7 @@ PUBLISHED: dict[tuple[str, str], str] = {
     ("HalfCheetah-v5", "pcac"): "about 2,500 @ 15M (thesis Fig. 17, v2)",
     ("HalfCheetah-v5", "psvf"): "about 400-700 (thesis Fig. 2/17, v2)",
 }
-# What the thesis reports for each ablation (read off its plots, /work/shared/ANCHORS.md and thesis 5.1, 5.3)
+# What the thesis reports for each ablation (read off its plots: thesis 5.1, 5.3)
 ABLATION_PUBLISHED = {
     "ablation-nstep": "Thesis Fig. 13 (Pendulum-v0, 100 runs): n = 50 and n = 100 learn faster than State PCAC, "
     "n = 25 (8 policies per rollout) gains nothing or loses. Here n = 50, the thesis's setting (Table 6), is the "
@@ -580,7 +580,7 @@ def report(results: Path, output: Path, embeddings: Path, readme: Optional[Path]
         f"`benchmarks/results/summary.csv` and the learning curves `benchmarks/results/<env>/<algo>/seed<k>.csv`, "
         f"written by `python -m benchmarks.run --suite <set>` (run sets: {', '.join(f'`{name}`' for name in SUITES)}; "
         f"budgets and seed counts in `benchmarks/suites.py`). Runs dated {dates[0]}..{dates[-1]}.",
-        "Each run trains through the zoo front end with its shipped hyperparameters (`sb3_pcvf/hyperparams/`, "
+        "Each run trains through the zoo front end with its shipped hyperparameters (`hyperparams/`, "
         "the zoo's files for the zoo's keys on Pendulum) and one torch thread (HalfCheetah `nstep_pcac` seed 2: two for "
         "1.2M of its 3M steps, see README), and is evaluated deterministically "
         "at step 0, at evenly spaced env steps and at the end (*evaluations*: how many, times the episodes of "
@@ -589,7 +589,7 @@ def report(results: Path, output: Path, embeddings: Path, readme: Optional[Path]
         "its env steps (end included: 6 of the 21 evaluations of a default run), steadier where returns swing between evaluations; *train wall s* / *train CPU s*: the training process's own time with the "
         "evaluations left out, on 2 CPU cores shared with other jobs (CPU below wall means the process waited "
         "for a core). A run whose env steps fall short of the issue's budget is marked **shorter run**. "
-        "Published figures are quoted from `/work/shared/ANCHORS.md` with their sources; the thesis used "
+        "Published figures are quoted with their sources; the thesis used "
         "Pendulum-v0 and HalfCheetah-v2, the zoo HalfCheetah-v3; the zoo's +/- is the spread over the evaluation "
         "episodes of one trained agent, ours the spread over seeds of each seed's mean.",
     ]

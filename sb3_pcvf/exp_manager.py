@@ -1,7 +1,9 @@
 """
 rl-zoo3's ``ExperimentManager`` with the defaults of the sb3-pcvf front ends.
 
-- **Hyperparameter files** ship in the package (``sb3_pcvf/hyperparams/<key>.yml``): they are used for
+- **Hyperparameter files** live in the repository's top-level ``hyperparams/<key>.yml`` and ship as the
+  package ``sb3_pcvf.hyperparams`` (``HYPERPARAMS_DIR``: that folder in an editable install or a checkout,
+  ``site-packages/sb3_pcvf/hyperparams`` in a wheel install): they are used for
   the sb3-pcvf keys, and for a zoo key when they have an entry for the env (the ``HalfCheetah-v5``
   baselines); other zoo keys and envs use the zoo's own files. A relative ``-conf`` path that does
   not exist from the current folder is looked up in that folder too (``-conf embeddings/flat.yml``).
@@ -25,6 +27,7 @@ rl-zoo3's ``ExperimentManager`` with the defaults of the sb3-pcvf front ends.
 
 import os
 import time
+from importlib.resources import files
 from pathlib import Path
 from typing import Any, Callable, Optional
 
@@ -40,7 +43,12 @@ from stable_baselines3.common.vec_env import VecEnv
 from sb3_pcvf.hyperparams_opt import FOLDED_KEYS, base_hyperparams, fold_hyperparams
 from sb3_pcvf.zoo import PCVF_ALGOS
 
-HYPERPARAMS_DIR = Path(__file__).parent / "hyperparams"
+try:
+    # The folder the installed package reads (setup.cfg maps sb3_pcvf.hyperparams to hyperparams/)
+    HYPERPARAMS_DIR = Path(str(files("sb3_pcvf.hyperparams")))
+except ModuleNotFoundError:
+    # A checkout on sys.path, not installed: its top-level folder
+    HYPERPARAMS_DIR = Path(__file__).resolve().parent.parent / "hyperparams"
 TRAIN_ENV_WRAPPER = "train_env_wrapper"
 
 

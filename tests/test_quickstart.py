@@ -37,13 +37,12 @@ def test_quickstart_runs_state_pcac_too(tmp_path):
 def test_quickstart_settings_are_the_zoo_entries():
     """The quick start's models have the hyperparameters of the shipped zoo files (thesis Tables 1 and 6)."""
     yaml = pytest.importorskip("yaml")
-    from pathlib import Path
+    from importlib.resources import files
 
-    import sb3_pcvf
     from sb3_pcvf.__main__ import ALGORITHMS
 
     for key, (_, make_model) in ALGORITHMS.items():
-        path = Path(sb3_pcvf.__file__).parent / "hyperparams" / f"{key}.yml"
+        path = files("sb3_pcvf.hyperparams") / f"{key}.yml"
         entry = yaml.safe_load(path.read_text())["Pendulum-v1"]
         model = make_model("Pendulum-v1", 0, 0)
         for name in ("noise_std", "epsilon", "random_policy_prob", "buffer_size", "batch_size", "critic_steps", "actor_steps", "gamma"):

@@ -92,7 +92,8 @@ def train_and_enjoy(algo: str, env_id: str, train_length: int, eval_length: int,
         *("--seed", "0", "--num-threads", "1", *TINY),
         cwd=cwd,
     )
-    assert f"sb3_pcvf/hyperparams/{algo}.yml" in out
+    # The true path: the top-level hyperparams/ of the checkout in an editable install
+    assert f"Loading hyperparameters from: {HYPERPARAMS_DIR / f'{algo}.yml'}" in out
     run_dir = run_folder(cwd / "logs", algo, env_id)
     assert (run_dir / f"{env_id}.zip").is_file()
     monitor = np.loadtxt(run_dir / "0.monitor.csv", delimiter=",", skiprows=2, ndmin=2)
@@ -148,7 +149,7 @@ def test_zoo_baseline_gets_tuned_halfcheetah_v5_hyperparameters(tmp_path, monkey
         *("--num-threads", "1", "-params", "learning_starts:100"),
         cwd=tmp_path,
     )
-    assert "sb3_pcvf/hyperparams/td3.yml" in out
+    assert f"Loading hyperparameters from: {HYPERPARAMS_DIR / 'td3.yml'}" in out
     run_dir = run_folder(tmp_path / "logs", "td3", "HalfCheetah-v5")
     config = dict(yaml.load((run_dir / "HalfCheetah-v5" / "config.yml").read_text(), Loader=yaml.UnsafeLoader))
     assert config["policy_kwargs"] == "dict(net_arch=[400, 300])" and config["noise_type"] == "normal"
@@ -333,14 +334,40 @@ def test_v5_baselines_copy_the_zoo_v4_entries(algo):
     assert ours == {"HalfCheetah-v5": zoo["HalfCheetah-v4"]}
 
 
+def test_the_yml_files_live_in_the_top_level_hyperparams_only():
+    """hyperparams/ at the top of the repository is the one copy, and the package (editable, or a checkout) reads it."""
+    top = ROOT / "hyperparams"
+    assert HYPERPARAMS_DIR.resolve() == top
+    ours = {path.relative_to(top) for path in top.rglob("*.yml")}
+    assert {Path(f"{key}.yml") for key in PCVF_ALGOS} | {Path(f"{algo}.yml") for algo in BASELINES} <= ours
+    assert {Path("embeddings", f"{name}.yml") for name in ("flat", "neuron", "fingerprint")} <= ours
+    assert not (ROOT / "sb3_pcvf" / "hyperparams").exists()
+    # No copy elsewhere in the repository (tracked or not ignored): no file of the same name, none of the same bytes
+    listed = subprocess.run(["git", "ls-files", "-co", "--exclude-standard"], cwd=ROOT, capture_output=True, text=True)
+    if listed.returncode != 0:
+        pytest.skip(f"not a git checkout: {listed.stderr.strip()}")
+    contents = {path.read_bytes() for path in top.rglob("*.yml")}
+    others = [ROOT / name for name in listed.stdout.splitlines() if not name.startswith("hyperparams/")]
+    names = {path.name for path in ours}
+    assert [path for path in others if path.name in names] == []
+    assert [path for path in others if path.is_file() and path.suffix in (".yml", ".yaml") and path.read_bytes() in contents] == []
+
+
 def test_every_yml_file_ships_in_the_package():
+    """setup.cfg installs the top-level hyperparams/ as sb3_pcvf.hyperparams, every yml file with it."""
     config = configparser.ConfigParser()
     config.read(ROOT / "setup.cfg")
-    patterns = config["options.package_data"]["sb3_pcvf"].split()
-    package = ROOT / "sb3_pcvf"
-    shipped = {path for pattern in patterns for path in package.glob(pattern)}
-    assert set(HYPERPARAMS_DIR.rglob("*.yml")) <= shipped
-    assert {f"{key}.yml" for key in PCVF_ALGOS} | {f"{algo}.yml" for algo in BASELINES} <= {path.name for path in shipped}
+    package_dir = dict(map(str.strip, line.split("=", 1)) for line in config["options"]["package_dir"].strip().splitlines())
+    assert package_dir == {"sb3_pcvf.hyperparams": "hyperparams"}
+    packages = config["options"]["packages"].split()
+    assert {"sb3_pcvf", "sb3_pcvf.hyperparams", "sb3_pcvf.hyperparams.embeddings"} <= set(packages)
+    shipped = set()
+    for package in packages:
+        if package.startswith("sb3_pcvf.hyperparams"):
+            folder = ROOT / "hyperparams" / Path(*package.split(".")[2:])
+            patterns = config["options.package_data"].get(package, "").split()
+            shipped |= {path for pattern in patterns for path in folder.glob(pattern)}
+    assert set((ROOT / "hyperparams").rglob("*.yml")) == shipped
 
 
 TRAIN_ENV_WRAPPER = {"train_env_wrapper": "benchmarks.turnover.EndOnTurnover"}
