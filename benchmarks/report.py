@@ -3,11 +3,10 @@ Write ``benchmarks/RESULTS.md`` from the committed CSVs of :mod:`benchmarks.run`
 (final evaluation, mean +/- std over seeds, IQM with a 95% stratified-bootstrap interval by
 ``rliable``, env steps, training time), the thesis's and rl-zoo3's published figures beside ours,
 learning curves (mean +/- std over seeds) against env steps and against wall-clock as PNG, and the
-ablations. ``benchmarks/RESULTS_embeddings.md``, when it exists, is appended as it is. Each environment's
-table and plot (and the HalfCheetah wall-clock ratio) also replace the README's headline block (between
-``HEADLINE_MARKERS``)::
+ablations. ``benchmarks/RESULTS_embeddings.md``, when it exists, is appended as it is. Nothing else is
+written (the README is not generated)::
 
-    python -m benchmarks.report [--results benchmarks/results] [--output benchmarks/RESULTS.md] [--readme README.md]
+    python -m benchmarks.report [--results benchmarks/results] [--output benchmarks/RESULTS.md]
 """
 
 import argparse
@@ -31,8 +30,6 @@ BENCHMARKS = Path(__file__).parent
 RESULTS = BENCHMARKS / "results"
 OUTPUT = BENCHMARKS / "RESULTS.md"
 EMBEDDINGS = BENCHMARKS / "RESULTS_embeddings.md"
-README = BENCHMARKS.parent / "README.md"
-HEADLINE_MARKERS = ("<!-- benchmarks.report headline: start -->", "<!-- benchmarks.report headline: end -->")
 BOOTSTRAP_REPS = 2000
 # The run sets of HalfCheetah PCVF runs that the headline ratio against TD3 takes its best variant from
 HALFCHEETAH_SUITES = ("halfcheetah", "ablation-halfcheetah")
@@ -142,7 +139,7 @@ ABLATION_PUBLISHED = {
     "`norm_obs` with that penalty on Table 6's actor (`norm_obs-turnover_penalty`), and "
     "Comparing State PCAC, the thesis's best comparing variant on HalfCheetah (chapter 5.2), at its Table 6 settings "
     "(`cmp_pcac`, the run of the HalfCheetah-v5 table) and with `norm_obs` (`cmp_pcac-norm_obs`). A variant without a "
-    "row below has no finished run (the README tells of the stopped ones).",
+    "row below has no finished run (the documentation's ablation history tells of the stopped ones).",
     "ablation-embeddings": "Thesis 4.3, Figure 8 (Pendulum-v0, 10 runs of 10M steps each): State PCAC with the flat "
     "parameter vector (`flat`), the neuron embedding (`neuron`, 512 dimensions) and fingerprinting (`fingerprint`, 512 "
     "learned probes), each at the hyperparameters the thesis optimised for it (Table 5; fingerprint: Table 1 with a 2M "
@@ -548,28 +545,11 @@ def final_policy_flips(path: Path) -> str:
     )
 
 
-def update_headline(readme: Path, headline: str) -> None:
-    """
-    Replace the text between the ``HEADLINE_MARKERS`` of ``readme`` with ``headline``.
-
-    :param readme: The README
-    :param headline: Markdown
-    """
-    start, end = HEADLINE_MARKERS
-    text = readme.read_text()
-    if start not in text or end not in text:
-        raise ValueError(f"{readme} lacks the headline markers {start!r} and {end!r}")
-    before, rest = text.split(start, 1)
-    after = rest.split(end, 1)[1]
-    readme.write_text(f"{before}{start}\n{headline}\n{end}{after}")
-
-
-def report(results: Path, output: Path, embeddings: Path, readme: Optional[Path] = None) -> str:
+def report(results: Path, output: Path, embeddings: Path) -> str:
     """
     :param results: Results folder
     :param output: The markdown file to write
     :param embeddings: Markdown appended as it is, when it exists
-    :param readme: README whose headline block gets each environment's table and plot (None: leave it)
     :return: The markdown written
     """
     summary = load_summary(results)
@@ -582,7 +562,7 @@ def report(results: Path, output: Path, embeddings: Path, readme: Optional[Path]
         f"budgets and seed counts in `benchmarks/suites.py`). Runs dated {dates[0]}..{dates[-1]}.",
         "Each run trains through the zoo front end with its shipped hyperparameters (`hyperparams/`, "
         "the zoo's files for the zoo's keys on Pendulum) and one torch thread (HalfCheetah `nstep_pcac` seed 2: two for "
-        "1.2M of its 3M steps, see README), and is evaluated deterministically "
+        "1.2M of its 3M steps), and is evaluated deterministically "
         "at step 0, at evenly spaced env steps and at the end (*evaluations*: how many, times the episodes of "
         "each), on full-length episodes (HalfCheetah trains on 300-step rollouts and is evaluated on 1000). *final eval*: the last "
         "evaluation of each seed; *last quarter*: each seed's mean over its evaluations in the last quarter of "
@@ -594,7 +574,6 @@ def report(results: Path, output: Path, embeddings: Path, readme: Optional[Path]
         "episodes of one trained agent, ours the spread over seeds of each seed's mean.",
     ]
     envs = sorted(set(summary.env), key=lambda env: (env != PENDULUM, env))
-    headline = []
     for env in envs:
         algos = [algo for algo in in_suite_order(env, set(summary[summary.env == env].algo)) if suite_of(env, algo) not in ABLATIONS]
         if algos:
@@ -603,17 +582,6 @@ def report(results: Path, output: Path, embeddings: Path, readme: Optional[Path]
             ratio = wall_ratio(results, summary, env, HALFCHEETAH_SUITES) if env == HALFCHEETAH else None
             if ratio:
                 parts.append(ratio)
-            if readme is not None:
-                plot_path = results / "plots" / f"{env}_env_steps.png"
-                headline += [
-                    f"{env}, written by `python -m benchmarks.report` on {datetime.date.today().isoformat()} from the runs in "
-                    f"`benchmarks/RESULTS.md` (commands, seeds, budgets and dates there):",
-                    table_text,
-                    *([ratio] if ratio else []),
-                    f"![{env} against env steps]({os.path.relpath(plot_path, readme.parent)})",
-                ]
-    if readme is not None:
-        update_headline(readme, "\n\n".join(headline))
     for suite in ABLATIONS:
         env = SUITES[suite][0].env
         labels = [spec.name for spec in SUITES[suite] if spec.name in set(summary[summary.env == env].algo)]
@@ -644,9 +612,8 @@ def main() -> None:
     parser.add_argument("--results", type=Path, default=RESULTS, help="results folder of benchmarks.run")
     parser.add_argument("--output", type=Path, default=OUTPUT, help="markdown file to write")
     parser.add_argument("--embeddings", type=Path, default=EMBEDDINGS, help="markdown appended as it is, if it exists")
-    parser.add_argument("--readme", type=Path, default=README, help="README whose headline block is replaced")
     args = parser.parse_args()
-    report(args.results, args.output, args.embeddings, args.readme)
+    report(args.results, args.output, args.embeddings)
     print(f"wrote {args.output}")
 
 

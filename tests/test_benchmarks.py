@@ -393,26 +393,6 @@ def test_report_from_fake_csvs(tmp_path):
             assert f"]({os.path.relpath(png, tmp_path)})" in text
 
 
-def test_report_replaces_only_the_readme_headline_block(tmp_path):
-    results = tmp_path / "results"
-    for seed in range(2):
-        append_summary(results / "summary.csv", write_fake_run(results, "Pendulum-v1", "td3", seed, list(range(0, 20_001, 1000)), -150.0 - seed))
-        append_summary(results / "summary.csv", write_fake_run(results, "HalfCheetah-v5", "cmp_ss_pcac", seed, [0, 150_000], 1000.0))
-    start, end = report.HEADLINE_MARKERS
-    readme = tmp_path / "README.md"
-    readme.write_text(f"# Title\n\nintro\n\n{start}\nold table\n{end}\n\n## After\n")
-    report.report(results, tmp_path / "RESULTS.md", tmp_path / "none.md", readme)
-    text = readme.read_text()
-    assert text.startswith("# Title\n\nintro\n\n") and text.endswith(f"{end}\n\n## After\n")
-    assert "old table" not in text and "| `td3` | 0,1 |" in text and "-150.5 +/- 0.5" in text
-    assert "](results/plots/Pendulum-v1_env_steps.png)" in text
-    assert "](results/plots/HalfCheetah-v5_env_steps.png)" in text and "| `cmp_ss_pcac` | 0,1 |" in text
-    assert text.index("Pendulum-v1, written") < text.index("HalfCheetah-v5, written") < text.index(end)
-    readme.write_text("no markers\n")
-    with pytest.raises(ValueError, match="headline markers"):
-        report.report(results, tmp_path / "RESULTS.md", tmp_path / "none.md", readme)
-
-
 def test_iqm_interval_brackets_the_point():
     iqm, low, high = report.iqm_interval(np.array([-150.0, -160.0, -170.0, -900.0, -155.0]))
     assert low <= iqm <= high and -170.0 <= iqm <= -150.0
