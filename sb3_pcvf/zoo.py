@@ -5,14 +5,10 @@ The sb3-pcvf algorithms as rl-zoo3 algorithm keys.
 ``HYPERPARAMS_CONVERTER``, so that the zoo's ``ExperimentManager``, ``enjoy``, Optuna search and
 plots handle them like the zoo's own keys (which keep working).
 
-A key that stands for one ``value_input`` of a more general class (``ss_pcac``, ``sa_pcac``,
-``cmp_ss_pcac``) maps to a subclass that fixes it: the zoo builds models as
-``ALGOS[key](env=..., **hyperparams)`` and loads them as ``ALGOS[key].load(path)``, and both see the
-variant. The general keys ``pcac`` and ``cmp_pcac`` are the classes themselves (``value_input``
-defaults to ``"state"`` and may be set in the yml).
+Keys that stand for one ``value_input`` of a more general class (``ss_pcac``, ``sa_pcac``,
+``cmp_ss_pcac``) are the named presets that fix it (:class:`~sb3_pcvf.StartStatePCAC`, ...).
 """
 
-import inspect
 from collections.abc import Iterator
 from contextlib import contextmanager
 from types import ModuleType
@@ -20,40 +16,19 @@ from typing import Any
 
 from stable_baselines3.common.base_class import BaseAlgorithm
 
-from sb3_pcvf import PAVF, PCAC, PSSVF, PSVF, ComparingPCAC, NStepPCAC, hyperparams_opt
+from sb3_pcvf import (
+    PAVF,
+    PCAC,
+    PSSVF,
+    PSVF,
+    ComparingPCAC,
+    ComparingStartStatePCAC,
+    NStepPCAC,
+    StartStatePCAC,
+    StateActionPCAC,
+    hyperparams_opt,
+)
 
-
-def fix_value_input(algo_class: type[BaseAlgorithm], fixed: str, name: str, key: str) -> type[BaseAlgorithm]:
-    """
-    :param algo_class: A class with a ``value_input`` argument
-    :param fixed: The ``value_input`` the subclass fixes
-    :param name: Name of the subclass
-    :param key: Its zoo key, for docs and error messages
-    :return: A subclass of ``algo_class`` whose ``value_input`` is always ``fixed``
-    """
-
-    def __init__(self: BaseAlgorithm, policy: Any, env: Any, value_input: str = fixed, **kwargs: Any) -> None:
-        if value_input != fixed:
-            raise ValueError(
-                f"The algorithm key {key!r} fixes value_input={fixed!r}, got value_input={value_input!r}; "
-                f"use the general class {algo_class.__name__} to choose value_input"
-            )
-        algo_class.__init__(self, policy, env, value_input=value_input, **kwargs)  # type: ignore[call-arg]
-
-    # help() and the samplers see the options of algo_class
-    signature = inspect.signature(algo_class.__init__)
-    __init__.__signature__ = signature.replace(  # type: ignore[attr-defined]
-        parameters=[
-            param.replace(default=fixed) if param.name == "value_input" else param for param in signature.parameters.values()
-        ]
-    )
-    doc = f"{algo_class.__name__} with ``value_input={fixed!r}`` (rl-zoo3 key ``{key}``)."
-    return type(name, (algo_class,), {"__init__": __init__, "__doc__": doc, "__module__": __name__})
-
-
-StartStatePCAC = fix_value_input(PCAC, "start_state", "StartStatePCAC", "ss_pcac")
-StateActionPCAC = fix_value_input(PCAC, "state_action", "StateActionPCAC", "sa_pcac")
-ComparingStartStatePCAC = fix_value_input(ComparingPCAC, "start_state", "ComparingStartStatePCAC", "cmp_ss_pcac")
 
 PCVF_ALGOS: dict[str, type[BaseAlgorithm]] = {
     "pcac": PCAC,

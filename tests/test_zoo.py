@@ -241,7 +241,7 @@ def test_keys_fix_value_input(tmp_path):
         assert model.value_input == value_input
         model.save(tmp_path / key)
         assert ALGOS[key].load(tmp_path / key).value_input == value_input
-    with pytest.raises(ValueError, match="'ss_pcac' fixes value_input='start_state'"):
+    with pytest.raises(ValueError, match="StartStatePCAC fixes value_input='start_state'"):
         ALGOS["ss_pcac"]("MlpPolicy", "Pendulum-v1", value_input="state")
 
 

@@ -1,4 +1,4 @@
-from sb3_pcvf.comparing.comparing import ComparingPCAC, comparison_targets
+from sb3_pcvf.comparing.comparing import ComparingPCAC, ComparingStartStatePCAC, comparison_targets
 from sb3_pcvf.comparing.policies import ComparingPolicy, PairCritic
 
-__all__ = ["ComparingPCAC", "ComparingPolicy", "PairCritic", "comparison_targets"]
+__all__ = ["ComparingPCAC", "ComparingPolicy", "ComparingStartStatePCAC", "PairCritic", "comparison_targets"]

@@ -1,3 +1,3 @@
-from sb3_pcvf.pcac.pcac import PCAC
+from sb3_pcvf.pcac.pcac import PCAC, StartStatePCAC, StateActionPCAC
 
-__all__ = ["PCAC"]
+__all__ = ["PCAC", "StartStatePCAC", "StateActionPCAC"]

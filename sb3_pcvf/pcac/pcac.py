@@ -238,3 +238,222 @@ class PCAC(BasePCVF):
         actor_index = th.arange(self.n_actors, device=self.device).repeat_interleave(len(obs))
         values = self.policy.critic(embeddings, embedding_index=actor_index, **inputs)
         return values.reshape(self.n_actors, len(obs))
+
+
+class StartStatePCAC(PCAC):
+    """
+    Start State PCAC (thesis Algorithm 4): :class:`PCAC` whose critic ``V(phi(pi))`` regresses the
+    return of each exploration episode from the policy embedding alone, one replay row per episode.
+    The rl-zoo3 key ``ss_pcac``; defaults as :class:`PCAC`, but ``buffer_size`` counts episodes (1000,
+    thesis Table 1).
+
+    :param policy: The policy model (``"MlpPolicy"``)
+    :param env: The environment (``Box`` observations and actions)
+    :param value_input: Always ``"start_state"`` (any other value raises a ``ValueError``)
+    :param embedding: Policy embedding: ``"flat"``, ``"linear"``, ``"fingerprint"``, ``"random_probes"`` or ``"neuron"``
+    :param embedding_kwargs: Options of the embedding (``n_probes``, ``embedding_dim``, ...)
+    :param learning_rate: Actor learning rate (float or schedule)
+    :param critic_learning_rate: Critic learning rate, embedding included (float or schedule)
+    :param buffer_size: Maximum number of replay rows (episodes)
+    :param batch_size: Minibatch size
+    :param critic_steps: Critic gradient steps per finished exploration episode
+    :param actor_steps: Actor gradient steps per finished exploration episode
+    :param gamma: Discount factor of the Monte Carlo returns
+    :param noise_std: Standard deviation of the parameter noise, or a range ``(low, high)`` to draw
+        it from log-uniformly for each exploration policy
+    :param epsilon: Probability of exploring with the unperturbed actor
+    :param random_policy_prob: Probability of exploring with a freshly initialised network
+    :param n_actors: Number of actors sharing the critic
+    :param normalize_obs: Standardise the observations the policies see, with statistics of the warm-up
+        episodes, frozen from then on
+    :param warmup_episodes: Episodes of freshly initialised networks collected before the first update
+        (at least 1 with ``normalize_obs``)
+    :param normalize_targets: Standardise the Monte Carlo targets with running statistics of all
+        targets stored so far (SB3's ``RunningMeanStd``): the critic predicts standardised returns; the
+        actor's objective only changes by a positive scale
+    :param replay_sampling: ``"uniform"`` or ``"recency"`` (policies weighted by ``(1 / age) ** recency_exponent``)
+    :param recency_exponent: Exponent of recency-weighted sampling
+    :param policy_kwargs: Extra arguments of the policy, e.g. ``net_arch=dict(pi=[64], vf=[512, 512, 512])``
+    :param stats_window_size: Episodes averaged for the rollout logs
+    :param tensorboard_log: Tensorboard log folder
+    :param verbose: 0 none, 1 training information, 2 debug
+    :param seed: Seed of the pseudo random generators
+    :param device: Torch device
+    :param _init_setup_model: Whether to build the networks at creation
+    """
+
+    def __init__(
+        self,
+        policy: Union[str, type[PCVFPolicy]],
+        env: Union[GymEnv, str],
+        value_input: str = "start_state",
+        embedding: str = "fingerprint",
+        embedding_kwargs: Optional[dict[str, Any]] = None,
+        learning_rate: Union[float, Schedule] = 1e-4,
+        critic_learning_rate: Union[float, Schedule] = 1e-3,
+        buffer_size: int = 1000,
+        batch_size: int = 32,
+        critic_steps: int = 10,
+        actor_steps: int = 10,
+        gamma: float = 0.99,
+        noise_std: NoiseStd = 0.1,
+        epsilon: float = 0.0,
+        random_policy_prob: float = 0.0,
+        n_actors: int = 1,
+        normalize_obs: bool = False,
+        warmup_episodes: int = 0,
+        normalize_targets: bool = False,
+        replay_sampling: str = "uniform",
+        recency_exponent: float = 1.1,
+        policy_kwargs: Optional[dict[str, Any]] = None,
+        stats_window_size: int = 100,
+        tensorboard_log: Optional[str] = None,
+        verbose: int = 0,
+        seed: Optional[int] = None,
+        device: Union[th.device, str] = "auto",
+        _init_setup_model: bool = True,
+    ) -> None:
+        if value_input != "start_state":
+            raise ValueError(
+                f"StartStatePCAC fixes value_input='start_state', got value_input={value_input!r}; "
+                "use PCAC to choose value_input"
+            )
+        super().__init__(
+            policy,
+            env,
+            value_input=value_input,
+            embedding=embedding,
+            embedding_kwargs=embedding_kwargs,
+            learning_rate=learning_rate,
+            critic_learning_rate=critic_learning_rate,
+            buffer_size=buffer_size,
+            batch_size=batch_size,
+            critic_steps=critic_steps,
+            actor_steps=actor_steps,
+            gamma=gamma,
+            noise_std=noise_std,
+            epsilon=epsilon,
+            random_policy_prob=random_policy_prob,
+            n_actors=n_actors,
+            normalize_obs=normalize_obs,
+            warmup_episodes=warmup_episodes,
+            normalize_targets=normalize_targets,
+            replay_sampling=replay_sampling,
+            recency_exponent=recency_exponent,
+            policy_kwargs=policy_kwargs,
+            stats_window_size=stats_window_size,
+            tensorboard_log=tensorboard_log,
+            verbose=verbose,
+            seed=seed,
+            device=device,
+            _init_setup_model=_init_setup_model,
+        )
+
+
+class StateActionPCAC(PCAC):
+    """
+    State-Action PCAC (thesis Algorithm 5): :class:`PCAC` whose critic ``Q(s_t, a_t, phi(pi))``
+    regresses the return-to-go of every step; the actor ascends ``Q(s, pi(s), phi(pi))``. The rl-zoo3
+    key ``sa_pcac``; defaults as :class:`PCAC`.
+
+    :param policy: The policy model (``"MlpPolicy"``)
+    :param env: The environment (``Box`` observations and actions)
+    :param value_input: Always ``"state_action"`` (any other value raises a ``ValueError``)
+    :param embedding: Policy embedding: ``"flat"``, ``"linear"``, ``"fingerprint"``, ``"random_probes"`` or ``"neuron"``
+    :param embedding_kwargs: Options of the embedding (``n_probes``, ``embedding_dim``, ...)
+    :param learning_rate: Actor learning rate (float or schedule)
+    :param critic_learning_rate: Critic learning rate, embedding included (float or schedule)
+    :param buffer_size: Maximum number of replay rows (transitions)
+    :param batch_size: Minibatch size
+    :param critic_steps: Critic gradient steps per finished exploration episode
+    :param actor_steps: Actor gradient steps per finished exploration episode
+    :param gamma: Discount factor of the Monte Carlo returns
+    :param noise_std: Standard deviation of the parameter noise, or a range ``(low, high)`` to draw
+        it from log-uniformly for each exploration policy
+    :param epsilon: Probability of exploring with the unperturbed actor
+    :param random_policy_prob: Probability of exploring with a freshly initialised network
+    :param n_actors: Number of actors sharing the critic
+    :param normalize_obs: Standardise the observations the policies see, with statistics of the warm-up
+        episodes, frozen from then on
+    :param warmup_episodes: Episodes of freshly initialised networks collected before the first update
+        (at least 1 with ``normalize_obs``)
+    :param normalize_targets: Standardise the Monte Carlo targets with running statistics of all
+        targets stored so far (SB3's ``RunningMeanStd``): the critic predicts standardised returns; the
+        actor's objective only changes by a positive scale
+    :param replay_sampling: ``"uniform"`` or ``"recency"`` (policies weighted by ``(1 / age) ** recency_exponent``)
+    :param recency_exponent: Exponent of recency-weighted sampling
+    :param policy_kwargs: Extra arguments of the policy, e.g. ``net_arch=dict(pi=[64], vf=[512, 512, 512])``
+    :param stats_window_size: Episodes averaged for the rollout logs
+    :param tensorboard_log: Tensorboard log folder
+    :param verbose: 0 none, 1 training information, 2 debug
+    :param seed: Seed of the pseudo random generators
+    :param device: Torch device
+    :param _init_setup_model: Whether to build the networks at creation
+    """
+
+    def __init__(
+        self,
+        policy: Union[str, type[PCVFPolicy]],
+        env: Union[GymEnv, str],
+        value_input: str = "state_action",
+        embedding: str = "fingerprint",
+        embedding_kwargs: Optional[dict[str, Any]] = None,
+        learning_rate: Union[float, Schedule] = 1e-4,
+        critic_learning_rate: Union[float, Schedule] = 1e-3,
+        buffer_size: int = 200_000,
+        batch_size: int = 32,
+        critic_steps: int = 10,
+        actor_steps: int = 10,
+        gamma: float = 0.99,
+        noise_std: NoiseStd = 0.1,
+        epsilon: float = 0.0,
+        random_policy_prob: float = 0.0,
+        n_actors: int = 1,
+        normalize_obs: bool = False,
+        warmup_episodes: int = 0,
+        normalize_targets: bool = False,
+        replay_sampling: str = "uniform",
+        recency_exponent: float = 1.1,
+        policy_kwargs: Optional[dict[str, Any]] = None,
+        stats_window_size: int = 100,
+        tensorboard_log: Optional[str] = None,
+        verbose: int = 0,
+        seed: Optional[int] = None,
+        device: Union[th.device, str] = "auto",
+        _init_setup_model: bool = True,
+    ) -> None:
+        if value_input != "state_action":
+            raise ValueError(
+                f"StateActionPCAC fixes value_input='state_action', got value_input={value_input!r}; "
+                "use PCAC to choose value_input"
+            )
+        super().__init__(
+            policy,
+            env,
+            value_input=value_input,
+            embedding=embedding,
+            embedding_kwargs=embedding_kwargs,
+            learning_rate=learning_rate,
+            critic_learning_rate=critic_learning_rate,
+            buffer_size=buffer_size,
+            batch_size=batch_size,
+            critic_steps=critic_steps,
+            actor_steps=actor_steps,
+            gamma=gamma,
+            noise_std=noise_std,
+            epsilon=epsilon,
+            random_policy_prob=random_policy_prob,
+            n_actors=n_actors,
+            normalize_obs=normalize_obs,
+            warmup_episodes=warmup_episodes,
+            normalize_targets=normalize_targets,
+            replay_sampling=replay_sampling,
+            recency_exponent=recency_exponent,
+            policy_kwargs=policy_kwargs,
+            stats_window_size=stats_window_size,
+            tensorboard_log=tensorboard_log,
+            verbose=verbose,
+            seed=seed,
+            device=device,
+            _init_setup_model=_init_setup_model,
+        )
