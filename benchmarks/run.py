@@ -11,7 +11,7 @@ at the end) on full-length episodes::
 Each run writes its learning curve to ``<results>/<env>/<label>/seed<k>.csv`` (``env_steps, wall_s,
 eval_mean, eval_std, eval_episodes, actors_mean, cpu_s``; times are the training process's own,
 evaluations excluded) and, once finished, one row to ``<results>/summary.csv`` (``env, algo, seed,
-env_steps, wall_s, eval_mean, eval_std, eval_episodes, date``: the final evaluation).
+env_steps, wall_s, eval_mean, eval_std, eval_episodes, date, retries``: the final evaluation).
 
 Finished runs (a summary row that reached the budget, or the training-time limit) are skipped. A
 run checkpoints itself at evaluations, at most once per ``--checkpoint-interval`` seconds of training
@@ -22,6 +22,11 @@ checkpoints are then deleted. Stopping the runner (Ctrl-C, SIGTERM) stops its tr
 
 Each training process runs ``--threads`` torch threads (default 1, what the committed runs used, but for 1.2M
 of the 3M steps of HalfCheetah ``nstep_pcac`` seed 2; :mod:`benchmarks.threads` measures what more buy).
+
+``--backend ray`` dispatches the runs through Ray (:mod:`benchmarks.ray_backend`): an embedded runtime on
+this machine, or the cluster at ``--address``. The summary's ``retries`` column counts the times a run lost
+with its Ray worker or node was trained again from its last checkpoint (0 for the local backend and for rows
+written before the column existed).
 """
 
 import argparse
@@ -36,10 +41,12 @@ import statistics
 import subprocess
 import sys
 import threading
+from collections.abc import Iterator
 from concurrent.futures import ThreadPoolExecutor, as_completed
+from contextlib import contextmanager, nullcontext
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Optional
+from typing import Callable, Optional
 
 from benchmarks.checkpoint import CHECKPOINT_INTERVAL_S, latest_checkpoint
 from benchmarks.suites import SUITES, Spec
@@ -47,7 +54,7 @@ from benchmarks.suites import SUITES, Spec
 REPO = Path(__file__).resolve().parents[1]
 RESULTS = REPO / "benchmarks" / "results"
 LOGS = REPO / "logs" / "benchmarks"
-SUMMARY_COLUMNS = ["env", "algo", "seed", "env_steps", "wall_s", "eval_mean", "eval_std", "eval_episodes", "date"]
+SUMMARY_COLUMNS = ["env", "algo", "seed", "env_steps", "wall_s", "eval_mean", "eval_std", "eval_episodes", "date", "retries"]
 MAX_WORKERS = 2
 
 
@@ -75,6 +82,11 @@ class Run:
     extra_params: tuple[str, ...] = ()
     checkpoint_interval_s: float = CHECKPOINT_INTERVAL_S
     threads: int = 1
+
+    @property
+    def title(self) -> str:
+        """:return: How messages name the run"""
+        return f"{self.spec.name} seed {self.seed} on {self.spec.env}"
 
     def command(self, curve: Path, log_folder: Path) -> list[str]:
         """
@@ -148,13 +160,13 @@ def append_summary(path: Path, row: dict[str, object]) -> None:
     parallel (one per shell) keep each other's rows.
 
     :param path: The summary file
-    :param row: The row (``SUMMARY_COLUMNS``)
+    :param row: The row (``SUMMARY_COLUMNS``; rows without ``retries`` get 0, as the file's older rows do)
     """
     path.parent.mkdir(parents=True, exist_ok=True)
     with open(path.with_name(path.name + ".lock"), "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
         buffer = io.StringIO()
-        writer = csv.DictWriter(buffer, fieldnames=SUMMARY_COLUMNS, lineterminator="\n")
+        writer = csv.DictWriter(buffer, fieldnames=SUMMARY_COLUMNS, restval=0, lineterminator="\n")
         writer.writeheader()
         writer.writerows([*read_csv(path), row])
         write_atomically(path, buffer.getvalue())
@@ -177,24 +189,53 @@ def matched_wall(spec: Spec, rows: list[dict[str, str]]) -> Optional[float]:
     return statistics.median(matched) if matched else None
 
 
-class Runner:
+class RunKilled(RuntimeError):
+    """A run's training process was killed by a signal (a stopped runner, the OOM killer, a lost machine)."""
+
+
+class Processes:
+    """The training processes running, so that a stopped runner stops them."""
+
+    def __init__(self) -> None:
+        self._running: set[subprocess.Popen] = set()
+        self._lock = threading.Lock()
+
+    @contextmanager
+    def running(self, process: subprocess.Popen) -> Iterator[None]:
+        """
+        :param process: A training process, tracked while the block runs
+        """
+        with self._lock:
+            self._running.add(process)
+        try:
+            yield
+        finally:
+            with self._lock:
+                self._running.discard(process)
+
+    def terminate(self) -> None:
+        """Send SIGTERM to the tracked processes."""
+        with self._lock:
+            for process in self._running:
+                process.terminate()
+
+
+@dataclass(frozen=True)
+class Layout:
     """
-    Trains runs in subprocesses, at most ``workers`` at a time, and records their results.
+    Where runs write, whichever backend trains them (the same paths on every machine that does).
 
     :param results: Results folder
     :param logs: Folder of the zoo's logs
-    :param workers: Parallel training processes (1 or 2)
     """
 
-    def __init__(self, results: Path, logs: Path, workers: int = 1) -> None:
-        if not 1 <= workers <= MAX_WORKERS:
-            raise ValueError(f"workers must be in [1, {MAX_WORKERS}], got {workers}")
-        self.results = results
-        self.logs = logs
-        self.workers = workers
-        self.summary = results / "summary.csv"
-        self._processes: set[subprocess.Popen] = set()
-        self._lock = threading.Lock()
+    results: Path
+    logs: Path
+
+    @property
+    def summary(self) -> Path:
+        """:return: The summary of the finished runs"""
+        return self.results / "summary.csv"
 
     def curve_path(self, run: Run) -> Path:
         """:return: The committed learning curve of ``run``"""
@@ -204,11 +245,20 @@ class Runner:
         """:return: The zoo's log folder of ``run`` (its training log and curve while it trains)"""
         return self.logs / run.spec.env / run.spec.name / f"seed{run.seed}"
 
-    def train(self, run: Run) -> dict[str, object]:
+    def train(
+        self,
+        run: Run,
+        retries: int = 0,
+        processes: Optional[Processes] = None,
+        preexec_fn: Optional[Callable[[], None]] = None,
+    ) -> dict[str, object]:
         """
         Train one run in a subprocess, from its latest checkpoint or from scratch, and publish its curve.
 
         :param run: The run
+        :param retries: Times the run was lost before (its summary row's ``retries``)
+        :param processes: Where the training process is tracked while it runs (None: nowhere)
+        :param preexec_fn: Called in the training process before it starts (None: nothing)
         :return: Its summary row
         """
         log_folder = self.log_folder(run)
@@ -235,21 +285,19 @@ class Runner:
         checkpoints.mkdir(parents=True, exist_ok=True)
         command_file.write_text(" ".join(command[1:]))
         if resumed:
-            print(f"{run.spec.name} seed {run.seed} on {run.spec.env}: resuming at {checkpoint.env_steps} env steps", flush=True)
+            print(f"{run.title}: resuming at {checkpoint.env_steps} env steps", flush=True)
         env = {**os.environ, "OMP_NUM_THREADS": str(run.threads), "MKL_NUM_THREADS": str(run.threads)}
         with open(log_folder / "train.log", "a" if resumed else "w") as log:
-            process = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, cwd=REPO, env=env)
-            with self._lock:
-                self._processes.add(process)
-            returncode = process.wait()
-            with self._lock:
-                self._processes.discard(process)
+            process = subprocess.Popen(command, stdout=log, stderr=subprocess.STDOUT, cwd=REPO, env=env, preexec_fn=preexec_fn)
+            with processes.running(process) if processes is not None else nullcontext():
+                returncode = process.wait()
         if returncode != 0:
-            raise RuntimeError(f"{run.spec.name} seed {run.seed} on {run.spec.env} exited with {returncode}; see {log.name}")
+            error = RunKilled if returncode < 0 else RuntimeError
+            raise error(f"{run.title} exited with {returncode}; see {log.name}")
         final = read_csv(curve)[-1]
         # The zoo saves and exits cleanly on Ctrl-C: such a run is not finished
         if not run.is_done([dict(final, env=run.spec.env, algo=run.spec.name, seed=str(run.seed))]):
-            raise RuntimeError(f"{run.spec.name} seed {run.seed} on {run.spec.env} stopped at {final['env_steps']} env steps")
+            raise RuntimeError(f"{run.title} stopped at {final['env_steps']} env steps")
         write_atomically(self.curve_path(run), curve.read_text())
         shutil.rmtree(checkpoints, ignore_errors=True)
         return dict(
@@ -258,7 +306,54 @@ class Runner:
             seed=run.seed,
             **{column: final[column] for column in ("env_steps", "wall_s", "eval_mean", "eval_std", "eval_episodes")},
             date=datetime.date.today().isoformat(),
+            retries=retries,
         )
+
+
+class Runner:
+    """
+    Trains runs in subprocesses of this process, at most ``workers`` at a time, and records their results.
+
+    :param results: Results folder
+    :param logs: Folder of the zoo's logs
+    :param workers: Parallel training processes (1 or 2)
+    """
+
+    def __init__(self, results: Path, logs: Path, workers: int = 1) -> None:
+        if not 1 <= workers <= MAX_WORKERS:
+            raise ValueError(f"workers must be in [1, {MAX_WORKERS}], got {workers}")
+        self.layout = Layout(results, logs)
+        self.workers = workers
+        self.summary = self.layout.summary
+        self._processes = Processes()
+
+    def train(self, run: Run) -> dict[str, object]:
+        """
+        Train one run (:meth:`Layout.train`), its process stopped with the runner's.
+
+        :param run: The run
+        :return: Its summary row
+        """
+        return self.layout.train(run, processes=self._processes)
+
+    def todo(self, runs: list[Run]) -> list[Run]:
+        """
+        :param runs: Runs asked for
+        :return: Those not finished yet (printing how many are)
+        """
+        done = read_csv(self.summary)
+        todo = [run for run in runs if not run.is_done(done)]
+        print(f"{len(runs) - len(todo)} of {len(runs)} runs already finished, {len(todo)} to train", flush=True)
+        return todo
+
+    def record(self, row: dict[str, object]) -> None:
+        """
+        Add a finished run's row to the summary and print it.
+
+        :param row: The row (:meth:`Layout.train`)
+        """
+        append_summary(self.summary, row)
+        print(", ".join(f"{name}={value}" for name, value in row.items()), flush=True)
 
     def run_all(self, runs: list[Run]) -> int:
         """
@@ -267,11 +362,9 @@ class Runner:
         :param runs: Runs to do (finished ones are skipped)
         :return: Number of failed runs
         """
-        done = read_csv(self.summary)
-        todo = [run for run in runs if not run.is_done(done)]
-        print(f"{len(runs) - len(todo)} of {len(runs)} runs already finished, {len(todo)} to train", flush=True)
+        todo = self.todo(runs)
         failures = 0
-        previous = signal.signal(signal.SIGTERM, _raise_interrupt)
+        previous = signal.signal(signal.SIGTERM, raise_interrupt)
         executor = ThreadPoolExecutor(self.workers)
         try:
             futures = {executor.submit(self.train, run): run for run in todo}
@@ -282,18 +375,16 @@ class Runner:
                     failures += 1
                     print(f"FAILED: {error}", flush=True)
                     continue
-                append_summary(self.summary, row)
-                print(", ".join(f"{name}={value}" for name, value in row.items()), flush=True)
+                self.record(row)
         finally:
             executor.shutdown(wait=False, cancel_futures=True)
-            with self._lock:
-                for process in self._processes:
-                    process.terminate()
+            self._processes.terminate()
             signal.signal(signal.SIGTERM, previous)
         return failures
 
 
-def _raise_interrupt(signum: int, frame: object) -> None:
+def raise_interrupt(signum: int, frame: object) -> None:
+    """A SIGTERM handler stopping the runner as Ctrl-C does."""
     raise KeyboardInterrupt
 
 
@@ -338,27 +429,56 @@ def main() -> None:
     parser.add_argument(
         "--checkpoint-interval", type=float, default=CHECKPOINT_INTERVAL_S, help="least training seconds between checkpoints"
     )
-    parser.add_argument("--workers", type=int, default=1, choices=range(1, MAX_WORKERS + 1), help="parallel training processes")
+    parser.add_argument(
+        "--workers",
+        type=int,
+        default=None,
+        help=f"local: parallel training processes (1 to {MAX_WORKERS}, default 1); ray: the embedded runtime's CPUs (default: the cores)",
+    )
     parser.add_argument("--threads", type=int, default=1, help="torch threads of each training process (the wall-clock depends on it)")
     parser.add_argument("--results", type=Path, default=RESULTS, help="results folder")
     parser.add_argument("--logs", type=Path, default=LOGS, help="folder of the zoo's logs (not committed)")
     parser.add_argument("--dry-run", action="store_true", help="print the commands of the unfinished runs")
+    parser.add_argument("--backend", choices=["local", "ray"], default="local", help="who trains the runs: this process, or Ray tasks")
+    parser.add_argument("--address", default=None, help="ray: the cluster's address, host:port or auto (default: an embedded runtime)")
+    parser.add_argument("--cpus-per-run", type=int, default=1, help="ray: CPUs each run's task asks for")
+    parser.add_argument("--max-retries", type=int, default=3, help="ray: times a run lost with its worker or node is trained again")
     args = parser.parse_args()
-    for name in ("timesteps", "n_evals", "eval_freq", "eval_episodes"):
+    for name in ("timesteps", "n_evals", "eval_freq", "eval_episodes", "workers", "cpus_per_run"):
         if getattr(args, name) is not None and getattr(args, name) <= 0:
             parser.error(f"--{name.replace('_', '-')} must be > 0")
-    if not 1 <= args.threads <= (os.cpu_count() or 1):
-        parser.error(f"--threads must be in [1, {os.cpu_count()}] (this machine's cores), got {args.threads}")
     if args.checkpoint_interval < 0:
         parser.error(f"--checkpoint-interval must be >= 0, got {args.checkpoint_interval}")
-
-    runner = Runner(args.results.resolve(), args.logs.resolve(), args.workers)
+    if args.max_retries < 0:
+        parser.error(f"--max-retries must be >= 0, got {args.max_retries}")
+    results, logs = args.results.resolve(), args.logs.resolve()
+    if args.backend == "local":
+        if args.address is not None:
+            parser.error("--address is for --backend ray")
+        if (args.workers or 1) > MAX_WORKERS:
+            parser.error(f"--workers must be in [1, {MAX_WORKERS}], got {args.workers}")
+        if not 1 <= args.threads <= (os.cpu_count() or 1):
+            parser.error(f"--threads must be in [1, {os.cpu_count()}] (this machine's cores), got {args.threads}")
+        runner = Runner(results, logs, args.workers or 1)
+    else:
+        if args.address is not None and args.workers is not None:
+            parser.error("--workers sets the CPUs of an embedded Ray runtime: a cluster at --address has its own")
+        cpus = args.workers or os.cpu_count() or 1
+        if args.address is None and args.cpus_per_run > cpus:
+            parser.error(f"--cpus-per-run must be in [1, {cpus}] (the embedded runtime's CPUs), got {args.cpus_per_run}")
+        if not 1 <= args.threads <= args.cpus_per_run:
+            parser.error(f"--threads must be in [1, {args.cpus_per_run}] (--cpus-per-run), got {args.threads}")
+        try:
+            from benchmarks.ray_backend import RayRunner
+        except ModuleNotFoundError as error:
+            parser.error(f"--backend ray needs Ray ({error}): pip install -e .[cluster]")
+        runner = RayRunner(results, logs, args.address, cpus if args.address is None else None, args.cpus_per_run, args.max_retries)
     summary_rows = read_csv(runner.summary)
     runs = plan(args, summary_rows)
     if args.dry_run:
         for run in runs:
             if not run.is_done(summary_rows):
-                log_folder = runner.log_folder(run)
+                log_folder = runner.layout.log_folder(run)
                 print(" ".join(run.command(log_folder / "curve.csv", log_folder)))
         return
     sys.exit(1 if runner.run_all(runs) else 0)
