@@ -49,3 +49,20 @@ def test_init_params_follow_linear_default_bounds():
     assert second_weight.abs().max() <= 1 / 2
     # Uniform on +-bound: the spread reaches close to the bound
     assert first_weight.abs().max() > 0.2 and second_weight.abs().max() > 0.4
+
+
+@pytest.mark.parametrize("hidden_sizes", [[], [6], [6, 5]])
+@pytest.mark.parametrize("action_dim", [1, 2])
+@pytest.mark.parametrize("grad_params, grad_obs", [(True, True), (True, False), (False, True)])
+def test_shared_inputs_backward_equals_one_policy_at_a_time(hidden_sizes, action_dim, grad_params, grad_obs):
+    # The batched forward on shared inputs has a hand-written backward; the one-policy path uses autograd's
+    policy = FunctionalPolicy(obs_dim=3, action_dim=action_dim, hidden_sizes=hidden_sizes)
+    params = policy.init_params(4).double().requires_grad_(grad_params)
+    obs = th.randn(9, 3, dtype=th.float64).requires_grad_(grad_obs)
+    weights = th.randn(4, 9, action_dim, dtype=th.float64)
+    inputs = [tensor for tensor in (params, obs) if tensor.requires_grad]
+    grads = th.autograd.grad((policy.forward(params, obs) * weights).sum(), inputs)
+    one_at_a_time = sum((policy.forward(params[index], obs) * weights[index]).sum() for index in range(4))
+    for grad, expected in zip(grads, th.autograd.grad(one_at_a_time, inputs)):
+        th.testing.assert_close(grad, expected)
+    assert th.autograd.gradcheck(policy.forward, (params, obs))

@@ -1,10 +1,11 @@
 """The actor architecture as a pure function of a flat parameter vector."""
 
-from typing import Union
+from typing import Any, Optional, Union
 
 import numpy as np
 import torch as th
 from torch import nn
+from torch.autograd.function import once_differentiable
 
 ArrayOrTensor = Union[np.ndarray, th.Tensor]
 
@@ -101,6 +102,8 @@ class FunctionalPolicy:
         return np.tanh(hidden, out=hidden)
 
     def _forward_torch(self, params: th.Tensor, obs: th.Tensor) -> th.Tensor:
+        if params.ndim == 2 and obs.ndim == 2:
+            return _SharedInputsForward.apply(params, obs, self).transpose(-1, -2)
         # Features-first layout (..., features, N) lets every layer be one fused addmm / baddbmm:
         # about 4x faster forward and backward than broadcasting (..., N, features) matmuls on CPU.
         hidden = obs.transpose(-1, -2)
@@ -108,10 +111,6 @@ class FunctionalPolicy:
             weight, bias = self.layer_params(params, index)
             if params.ndim == 1:
                 hidden = th.addmm(bias[:, None], weight, hidden)
-            elif hidden.ndim == 2:
-                # Shared inputs: the B policies' first layers stacked into one matrix product
-                n_policies, n_out, n_in = weight.shape
-                hidden = th.addmm(bias.reshape(-1, 1), weight.reshape(-1, n_in), hidden).view(n_policies, n_out, -1)
             else:
                 hidden = th.baddbmm(bias[..., None], weight, hidden)
             if index < self.n_layers - 1:
@@ -145,3 +144,116 @@ class FunctionalPolicy:
             bound = 1.0 / np.sqrt(n_in)
             params[:, weight_start:bias_end].uniform_(-bound, bound)
         return params
+
+
+class _SharedInputsForward(th.autograd.Function):
+    """
+    ``B`` policies on shared inputs (a fingerprint's probe states), features first. The first layers
+    of all policies are one stacked ``addmm``, the next ones a ``baddbmm`` each, activations are
+    computed in place, and the backward is written by hand:
+
+    - the inputs are copied features first and contiguous, so that their gradient is one
+      ``(obs_dim, B * H) x (B * H, N)`` product: on their transposed view autograd computes it as
+      ``(N, B * H) x (B * H, obs_dim)``, about 12x slower on CPU (2.7 against 0.22 ms for 23 policies
+      3-64-1 at 512 probes);
+    - with one hidden layer and no gradient to the parameters (a critic step: the policies come from
+      the replay buffer, only the probe states learn), the input gradient
+      ``sum_b W0_b^T ((W1_b^T G_b) * M_b)`` is reordered as ``sum_b ((W0_b * W1_b^T)^T M_b) * G_b``:
+      one batched product with the ReLU masks ``M``, kept in place of the hidden activations, instead
+      of materialising the ``(B, H, N)`` gradient of the hidden layer and masking it;
+    - otherwise the usual chain rule, with ``threshold_backward`` for the ReLUs and, where a layer has
+      one output, an outer product by broadcasting (4 to 6x faster than a boolean mask, 2.5x faster
+      than a ``bmm`` over one column).
+
+    Forward and backward of the fingerprint of a Table 1 critic step (28 policies 3-64-1 at 512
+    probes, gradient to the probes) take 1.7 ms on one core, against 3.6 ms with autograd on
+    contiguous inputs and 7.0 ms with autograd on the transposed view.
+    """
+
+    @staticmethod
+    def forward(ctx: Any, params: th.Tensor, obs: th.Tensor, policy: FunctionalPolicy) -> th.Tensor:
+        """
+        :param ctx: Autograd context
+        :param params: Parameter vectors ``(B, P)``
+        :param obs: Shared inputs ``(N, obs_dim)``
+        :param policy: The architecture
+        :return: Actions in [-1, 1], features first ``(B, action_dim, N)``
+        """
+        n_policies = params.shape[0]
+        inputs = obs.t().contiguous()
+        hiddens = []
+        hidden = inputs
+        for index in range(policy.n_layers):
+            weight, bias = policy.layer_params(params, index)
+            if index == 0:
+                n_out, n_in = weight.shape[1:]
+                hidden = th.addmm(bias.reshape(-1, 1), weight.reshape(-1, n_in), hidden).view(n_policies, n_out, -1)
+            else:
+                hidden = th.baddbmm(bias[..., None], weight, hidden)
+            if index < policy.n_layers - 1:
+                hiddens.append(hidden.relu_())
+        actions = hidden.tanh_()
+        ctx.policy = policy
+        ctx.reordered = policy.n_layers == 2 and not ctx.needs_input_grad[0]
+        if not ctx.reordered:
+            ctx.save_for_backward(params, inputs, actions, *hiddens)
+        elif ctx.needs_input_grad[1]:
+            # The hidden activations are only needed through their ReLU mask: sign() of a ReLU output
+            ctx.save_for_backward(params, actions, hiddens[0].sign_())
+        return actions
+
+    @staticmethod
+    @once_differentiable
+    def backward(ctx: Any, grad_actions: th.Tensor) -> tuple[Optional[th.Tensor], Optional[th.Tensor], None]:
+        """
+        :param ctx: Autograd context
+        :param grad_actions: Gradient of the actions ``(B, action_dim, N)``
+        :return: Gradients of the parameters and of the inputs (None where not needed)
+        """
+        policy: FunctionalPolicy = ctx.policy
+        if ctx.reordered:
+            # Only the inputs need a gradient
+            params, actions, mask = ctx.saved_tensors
+            grad = grad_actions * (1 - actions * actions)
+            return None, _input_grad_through_masks(policy, params, mask, grad).t(), None
+        needs_params, needs_obs = ctx.needs_input_grad[:2]
+        params, inputs, actions, *hiddens = ctx.saved_tensors
+        n_policies = params.shape[0]
+        grad = grad_actions * (1 - actions * actions)
+        grad_layers: list[th.Tensor] = []
+        grad_inputs = None
+        for index in reversed(range(policy.n_layers)):
+            weight, _ = policy.layer_params(params, index)
+            layer_inputs = hiddens[index - 1] if index > 0 else inputs
+            if needs_params:
+                grad_weight = th.bmm(grad, layer_inputs.transpose(1, 2)) if index > 0 else th.matmul(grad, inputs.t())
+                grad_layers = [grad_weight.reshape(n_policies, -1), grad.sum(-1), *grad_layers]
+            if index == 0:
+                if needs_obs:
+                    grad_inputs = th.mm(weight.reshape(-1, weight.shape[-1]).t(), grad.reshape(-1, grad.shape[-1]))
+                break
+            weight_t = weight.transpose(1, 2)
+            grad_hidden = weight_t * grad if weight.shape[1] == 1 else th.bmm(weight_t, grad)
+            grad = th.ops.aten.threshold_backward(grad_hidden, layer_inputs, 0)
+        grad_params = th.cat(grad_layers, dim=1) if needs_params else None
+        return grad_params, None if grad_inputs is None else grad_inputs.t(), None
+
+
+def _input_grad_through_masks(policy: FunctionalPolicy, params: th.Tensor, mask: th.Tensor, grad: th.Tensor) -> th.Tensor:
+    """
+    Gradient of the shared inputs of one-hidden-layer policies, without materialising the gradient
+    of the hidden layer.
+
+    :param policy: The architecture
+    :param params: Parameter vectors ``(B, P)``
+    :param mask: ReLU masks of the hidden layer, 1.0 where active ``(B, H, N)``
+    :param grad: Gradient of the output layer's pre-activations ``(B, A, N)``
+    :return: Gradient of the inputs, features first ``(obs_dim, N)``
+    """
+    first_weight, _ = policy.layer_params(params, 0)
+    second_weight, _ = policy.layer_params(params, 1)
+    n_policies, n_actions, n_hidden = second_weight.shape
+    # (B, obs_dim * A, H): every input weight of a hidden neuron times each of its output weights
+    paths = (first_weight.transpose(1, 2)[:, :, None, :] * second_weight[:, None, :, :]).reshape(n_policies, -1, n_hidden)
+    per_policy = th.bmm(paths, mask).view(n_policies, -1, n_actions, mask.shape[-1])
+    return (per_policy * grad[:, None]).sum(dim=(0, 2))
