@@ -5,7 +5,9 @@ Pendulum-v1, measured side by side in one run, each measurement in a fresh proce
 Reports, as medians over ``--repeats``:
 
 - env steps per second while training (TD3 after its ``learning_starts``; PCAC after a warm-up), and
-  TD3's rate over the zoo's whole 20k-step budget, whose first 10k steps do not train;
+  TD3's rate over the zoo's whole 20k-step budget, whose first 10k steps do not train; the training
+  rates also per second of the process's CPU time (``cpu_``), which leave out the time other
+  processes hold the core: on a shared machine the wall-clock rates, and their ratio, move with its load;
 - the time split of a PCAC episode (rollout / critic steps / actor steps) and the same pieces timed
   alone (rollout without gradient steps, critic steps alone, actor steps alone);
 - replay-buffer bytes per transition once the 200k buffer is full, against the ideal (row fields plus
@@ -46,8 +48,9 @@ def measure_td3(train_steps: int, threads: int, seed: int) -> dict[str, float]:
     :param train_steps: Env steps timed after ``learning_starts``
     :param threads: Torch threads
     :param seed: Seed
-    :return: Env steps per second while training (after ``learning_starts``), and over the zoo's whole
-        budget (``n_timesteps``, warm-up included) computed from the two measured phases
+    :return: Env steps per second while training (after ``learning_starts``), of wall-clock and of CPU
+        time, and over the zoo's whole budget (``n_timesteps``, warm-up included) computed from the two
+        measured phases
     """
     import torch as th
     from stable_baselines3 import TD3
@@ -60,10 +63,11 @@ def measure_td3(train_steps: int, threads: int, seed: int) -> dict[str, float]:
 
     class StartClock(BaseCallback):
         start = 0.0
+        cpu_start = 0.0
 
         def _on_step(self) -> bool:
             if self.num_timesteps == learning_starts:
-                StartClock.start = time.perf_counter()
+                StartClock.start, StartClock.cpu_start = time.perf_counter(), time.process_time()
             return True
 
     model = TD3(
@@ -83,9 +87,11 @@ def measure_td3(train_steps: int, threads: int, seed: int) -> dict[str, float]:
     model.learn(learning_starts + train_steps, callback=StartClock())
     warm_up = StartClock.start - start
     steps_per_s = train_steps / (time.perf_counter() - StartClock.start)
+    cpu_steps_per_s = train_steps / (time.process_time() - StartClock.cpu_start)
     budget = hyperparams["n_timesteps"]
     return {
         "steps_per_s": steps_per_s,
+        "cpu_steps_per_s": cpu_steps_per_s,
         "zoo_budget_steps_per_s": budget / (warm_up + (budget - learning_starts) / steps_per_s),
     }
 
@@ -95,8 +101,8 @@ def measure_pcac(timed_steps: int, threads: int, seed: int) -> dict[str, float]:
     :param timed_steps: Env steps timed after a warm-up of 10 episodes
     :param threads: Torch threads
     :param seed: Seed
-    :return: Training env steps per second, and milliseconds per episode of every piece, in the
-        training loop and alone
+    :return: Training env steps per second (of wall-clock and of CPU time), and milliseconds per
+        episode of every piece, in the training loop and alone
     """
     import torch as th
 
@@ -117,9 +123,9 @@ def measure_pcac(timed_steps: int, threads: int, seed: int) -> dict[str, float]:
 
     train_critic, train_actor = model._train_critic, model._train_actor
     model._train_critic, model._train_actor = timed("critic", train_critic), timed("actor", train_actor)
-    start = time.perf_counter()
+    start, cpu_start = time.perf_counter(), time.process_time()
     model.learn(timed_steps, reset_num_timesteps=False)
-    total = time.perf_counter() - start
+    total, cpu_total = time.perf_counter() - start, time.process_time() - cpu_start
     episodes = timed_steps / EPISODE_LENGTH
     in_loop = {
         "episode_ms": 1e3 * total / episodes,
@@ -141,6 +147,7 @@ def measure_pcac(timed_steps: int, threads: int, seed: int) -> dict[str, float]:
         alone[name] = 1e3 * (time.perf_counter() - start) / 20
     return {
         "steps_per_s": timed_steps / total,
+        "cpu_steps_per_s": timed_steps / cpu_total,
         **{f"loop_{key}": value for key, value in in_loop.items()},
         **{f"alone_{key}": value for key, value in alone.items()},
     }
@@ -200,10 +207,11 @@ def main() -> None:
     def median(name: str, key: str) -> float:
         return float(np.median([run[key] for run in runs[name]]))
 
-    pcac = {key: median("pcac", key) for key in runs["pcac"][0]}
+    pcac = {key: median("pcac", key) for key in runs["pcac"][0] if key != "cpu_steps_per_s"}
     loop_ms = pcac["loop_episode_ms"]
     alone_ms = pcac["alone_rollout_ms"] + pcac["alone_critic_ms"] + pcac["alone_actor_ms"]
     paired = [p["steps_per_s"] / t["steps_per_s"] for p, t in zip(runs["pcac"], runs["td3"])]
+    paired_cpu = [p["cpu_steps_per_s"] / t["cpu_steps_per_s"] for p, t in zip(runs["pcac"], runs["td3"])]
     results = {
         "command": "python -m benchmarks.throughput " + " ".join(
             f"--{key.replace('_', '-')} {value}" for key, value in vars(args).items() if key != "output"
@@ -216,6 +224,9 @@ def main() -> None:
         "td3_zoo_budget_steps_per_s": median("td3", "zoo_budget_steps_per_s"),
         "pcac_steps_per_s": pcac["steps_per_s"],
         "speed_ratio_pcac_over_td3": float(np.median(paired)),
+        "td3_cpu_steps_per_s": median("td3", "cpu_steps_per_s"),
+        "pcac_cpu_steps_per_s": median("pcac", "cpu_steps_per_s"),
+        "speed_ratio_pcac_over_td3_cpu": float(np.median(paired_cpu)),
         "speed_ratio_target": 15.0,
         "speed_ratio_pcac_over_td3_zoo_budget": pcac["steps_per_s"] / median("td3", "zoo_budget_steps_per_s"),
         "pcac_episode_ms": {key: value for key, value in pcac.items() if key != "steps_per_s"},
