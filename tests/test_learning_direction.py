@@ -13,7 +13,7 @@ from gymnasium.wrappers import TimeLimit
 from stable_baselines3.common.logger import Logger
 
 from sb3_pcvf import PAVF, PCAC, PSSVF, PSVF, ComparingPCAC, NStepPCAC
-from sb3_pcvf.pbvf.bootstrapped import BootstrappedPCAC
+from sb3_pcvf.pcac import BootstrappedPCAC
 
 TINY = dict(policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16])), critic_steps=2, actor_steps=2)
 PROBES = dict(embedding_kwargs=dict(n_probes=4))

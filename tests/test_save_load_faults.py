@@ -148,3 +148,19 @@ def test_a_killed_run_resumes_from_its_last_checkpoint(tmp_path):
     # and training goes on from there
     resumed.learn(400, reset_num_timesteps=False)
     assert resumed.num_timesteps == steps + 400 and resumed.replay_buffer.size() == steps + 400
+
+
+def test_the_old_module_paths_of_the_bootstrapped_base_still_resolve():
+    # Zips saved earlier name the policy class by its old module
+    import importlib
+    import pickle
+
+    import sb3_pcvf.pcac as pcac
+
+    for name, attribute in (("bootstrapped", "BootstrappedPCAC"), ("policies", "BootstrappedPolicy")):
+        module = f"sb3_pcvf.pbvf.{name}"
+        sys.modules.pop(module, None)
+        with pytest.warns(DeprecationWarning, match=f"import {attribute} from sb3_pcvf.pcac"):
+            importlib.import_module(module)
+        stream = f"c{module}\n{attribute}\n.".encode()  # a protocol-0 reference to the class
+        assert pickle.loads(stream) is getattr(pcac, attribute)

@@ -9,8 +9,8 @@ from stable_baselines3.common.type_aliases import GymEnv, Schedule
 from sb3_pcvf.common.base_class import Rollout, check_positive
 from sb3_pcvf.common.exploration import NoiseStd
 from sb3_pcvf.common.returns import discounted_returns_to_go
-from sb3_pcvf.pbvf.bootstrapped import BootstrappedPCAC
-from sb3_pcvf.pbvf.policies import BootstrappedPolicy
+from sb3_pcvf.pcac.bootstrapped import BootstrappedPCAC
+from sb3_pcvf.pcac.policies import BootstrappedPolicy
 
 
 class NStepPCAC(BootstrappedPCAC):

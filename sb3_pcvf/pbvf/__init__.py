@@ -1,6 +1,5 @@
-from sb3_pcvf.pbvf.bootstrapped import BootstrappedPCAC
-from sb3_pcvf.pbvf.policies import BootstrappedPolicy
 from sb3_pcvf.pbvf.pssvf import PSSVF
 from sb3_pcvf.pbvf.psvf import PAVF, PSVF
+from sb3_pcvf.pcac import BootstrappedPCAC, BootstrappedPolicy
 
 __all__ = ["PAVF", "PSSVF", "PSVF", "BootstrappedPCAC", "BootstrappedPolicy"]

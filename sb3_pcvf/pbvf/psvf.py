@@ -6,8 +6,7 @@ import torch as th
 from stable_baselines3.common.type_aliases import GymEnv, Schedule
 
 from sb3_pcvf.common.exploration import NoiseStd
-from sb3_pcvf.pbvf.bootstrapped import BootstrappedPCAC
-from sb3_pcvf.pbvf.policies import BootstrappedPolicy
+from sb3_pcvf.pcac import BootstrappedPCAC, BootstrappedPolicy
 
 
 class PSVF(BootstrappedPCAC):
