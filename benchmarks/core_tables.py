@@ -23,7 +23,11 @@ def throughput_table(results: dict) -> str:
     seeds = ", ".join(map(str, results["seeds"]))
     rows = [
         ("TD3 (zoo Pendulum-v1 hyperparameters) env steps/s while training", f"{results['td3_steps_per_s']:.1f}", ""),
-        ("TD3 env steps/s over the zoo's 20k budget (its first 10k steps do not train)", f"{results['td3_zoo_budget_steps_per_s']:.1f}", ""),
+        (
+            "TD3 env steps/s over the zoo's 20k budget (its first 10k steps do not train)",
+            f"{results['td3_zoo_budget_steps_per_s']:.1f}",
+            "",
+        ),
         ("State PCAC (Table 1) env steps/s while training", f"{results['pcac_steps_per_s']:.0f}", ""),
         ("PCAC / TD3, training rates (paired by repeat)", f"{results['speed_ratio_pcac_over_td3']:.1f}x", ">= 15x"),
         ("PCAC / TD3 over TD3's whole zoo budget", f"{results['speed_ratio_pcac_over_td3_zoo_budget']:.1f}x", ""),
@@ -81,7 +85,7 @@ def options_table(rows: list[dict]) -> str:
     :return: Evaluation return per variant and budget, mean +/- std over seeds
     """
     lines = ["| variant | env steps | seeds | evaluation return (10 episodes each) | date |", "|---|---|---|---|---|"]
-    for (variant, steps) in sorted({(row["variant"], int(row["env_steps"])) for row in rows}, key=lambda key: (key[1], key[0])):
+    for variant, steps in sorted({(row["variant"], int(row["env_steps"])) for row in rows}, key=lambda key: (key[1], key[0])):
         runs = [row for row in rows if row["variant"] == variant and int(row["env_steps"]) == steps]
         returns = np.array([float(row["eval_mean"]) for row in runs])
         seeds = ", ".join(sorted(row["seed"] for row in runs))

@@ -161,8 +161,10 @@ def critic_step_flops(model: PCAC, n_policies: float) -> float:
     fingerprint = sum(2 * n_in * n_out for n_in, n_out in zip(sizes[:-1], sizes[1:])) * n_probes * n_policies
     widths = model.policy.net_arch["vf"]
     embedding_layer = 2 * model.policy.critic.embedding.embedding_size * widths[0] * n_policies
-    rows = 2 * model.batch_size * (
-        model.functional_policy.obs_dim * widths[0] + sum(a * b for a, b in zip(widths[:-1], widths[1:])) + widths[-1]
+    rows = (
+        2
+        * model.batch_size
+        * (model.functional_policy.obs_dim * widths[0] + sum(a * b for a, b in zip(widths[:-1], widths[1:])) + widths[-1])
     )
     return 3 * (fingerprint + embedding_layer + rows)
 
@@ -246,7 +248,9 @@ def main() -> None:
 
     n_policies = float(np.mean([len(model.replay_buffer.sample(model.batch_size).policy_params) for _ in range(1000)]))
     flops = critic_step_flops(model, n_policies)
-    options = [f"--{key.replace('_', '-')} {value}" for key, value in vars(args).items() if key not in ("output", "no_baseline")]
+    options = [
+        f"--{key.replace('_', '-')} {value}" for key, value in vars(args).items() if key not in ("output", "no_baseline")
+    ]
     options += ["--no-baseline"] if args.no_baseline else []
     results: dict[str, Any] = {
         "command": " ".join(["python -m benchmarks.critic_step", *options]),

@@ -145,10 +145,19 @@ class TimedEvalCallback(BaseCallback):
             eval_mean, eval_std = max(results, key=lambda result: result[0])
             actors_mean = float(np.mean([mean for mean, _ in results]))
         else:
-            eval_mean, eval_std = evaluate_policy(self.model, self.eval_env, n_eval_episodes=self.n_eval_episodes, deterministic=True)  # type: ignore[misc]
+            eval_mean, eval_std = evaluate_policy(
+                self.model, self.eval_env, n_eval_episodes=self.n_eval_episodes, deterministic=True
+            )  # type: ignore[misc]
             actors_mean = float(eval_mean)
-        row = [self.num_timesteps, round(wall_s, 2), round(float(eval_mean), 2), round(float(eval_std), 2),
-               self.n_eval_episodes, round(actors_mean, 2), round(cpu_s, 2)]
+        row = [
+            self.num_timesteps,
+            round(wall_s, 2),
+            round(float(eval_mean), 2),
+            round(float(eval_std), 2),
+            self.n_eval_episodes,
+            round(actors_mean, 2),
+            round(cpu_s, 2),
+        ]
         with open(self.curve_path, "a", newline="") as file:
             csv.writer(file).writerow(row)
         if self.verbose > 0:

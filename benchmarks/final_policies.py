@@ -35,10 +35,32 @@ from benchmarks.suites import HALFCHEETAH, PENDULUM, find_spec
 from benchmarks.turnover import TURNOVER_PITCH, check_halfcheetah, torso_pitch
 
 SELECTION_EPISODES = 10
-COLUMNS = ["env", "algo", "seed", "env_steps", "episodes", "eval_seed", "eval_mean", "eval_std", "eval_p10", "eval_min", "date"]
+COLUMNS = [
+    "env",
+    "algo",
+    "seed",
+    "env_steps",
+    "episodes",
+    "eval_seed",
+    "eval_mean",
+    "eval_std",
+    "eval_p10",
+    "eval_min",
+    "date",
+]
 EPISODE_COLUMNS = ["env", "algo", "seed", "episodes", "eval_seed", "episode", "episode_return", "start_angle",
                    "start_velocity", "max_abs_angle"]  # fmt: skip
-FLIP_COLUMNS = ["env", "algo", "seed", "episodes", "eval_seed", "episode", "episode_return", "max_abs_torso_angle", "flip_step"]
+FLIP_COLUMNS = [
+    "env",
+    "algo",
+    "seed",
+    "episodes",
+    "eval_seed",
+    "episode",
+    "episode_return",
+    "max_abs_torso_angle",
+    "flip_step",
+]
 EVAL_SEED = 1_000
 
 

@@ -75,7 +75,7 @@ def measure(case: dict, repeats: int) -> dict[str, float]:
     for name, function in (("batched_matmul", ours), ("vmap_functional_call", with_vmap)):
         with th.no_grad():
             results[f"{name}_forward_ms"] = time_ms(function, repeats)
-        results[f"{name}_forward_backward_ms"] = time_ms(lambda: function().sum().backward(), repeats)
+        results[f"{name}_forward_backward_ms"] = time_ms(lambda function=function: function().sum().backward(), repeats)
     results["vmap_over_batched_forward_backward"] = (
         results["vmap_functional_call_forward_backward_ms"] / results["batched_matmul_forward_backward_ms"]
     )

@@ -111,7 +111,9 @@ def summarize(path: Path, timesteps: int) -> None:
     for variant in VARIANTS:
         returns = [float(row["eval_mean"]) for row in rows if row["variant"] == variant]
         if returns:
-            print(f"{variant:>18}: {np.mean(returns):8.1f} +/- {np.std(returns):6.1f} over {len(returns)} seeds at {timesteps} steps")
+            print(
+                f"{variant:>18}: {np.mean(returns):8.1f} +/- {np.std(returns):6.1f} over {len(returns)} seeds at {timesteps} steps"
+            )
 
 
 def _run_star(args: tuple) -> dict:

@@ -24,7 +24,7 @@ import ray
 from ray.exceptions import LocalRayletDiedError, NodeDiedError, OutOfMemoryError, RayError, RayTaskError, WorkerCrashedError
 
 from benchmarks.checkpoint import latest_checkpoint
-from benchmarks.run import REPO, Layout, Run, Runner, RunKilled, raise_interrupt
+from benchmarks.run import REPO, Layout, Run, RunKilled, Runner, raise_interrupt
 
 # What a run lost through no fault of its own raises: its worker or node died, or its process was killed
 LOST = (WorkerCrashedError, NodeDiedError, LocalRayletDiedError, OutOfMemoryError, RunKilled)
@@ -84,7 +84,13 @@ class RayRunner(Runner):
     """
 
     def __init__(
-        self, results: Path, logs: Path, address: Optional[str], num_cpus: Optional[int], cpus_per_run: int = 1, max_retries: int = 3
+        self,
+        results: Path,
+        logs: Path,
+        address: Optional[str],
+        num_cpus: Optional[int],
+        cpus_per_run: int = 1,
+        max_retries: int = 3,
     ) -> None:
         super().__init__(results, logs)
         self.address = address
@@ -129,8 +135,15 @@ class RayRunner(Runner):
                         reason = f"{type(cause(error)).__name__}: {cause(error)}"
                         if is_lost(error) and retries < self.max_retries:
                             checkpoint = latest_checkpoint(self.layout.log_folder(run) / "checkpoints")
-                            start = f"its checkpoint at {checkpoint.env_steps} env steps" if checkpoint else "scratch (no checkpoint)"
-                            print(f"{run.title} lost ({reason}): retry {retries + 1} of {self.max_retries} from {start}", flush=True)
+                            start = (
+                                f"its checkpoint at {checkpoint.env_steps} env steps"
+                                if checkpoint
+                                else "scratch (no checkpoint)"
+                            )
+                            print(
+                                f"{run.title} lost ({reason}): retry {retries + 1} of {self.max_retries} from {start}",
+                                flush=True,
+                            )
                             submit(run, retries + 1)
                         else:
                             failures += 1

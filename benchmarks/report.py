@@ -60,6 +60,12 @@ PUBLISHED: dict[tuple[str, str], str] = {
 }
 # What the thesis reports for each ablation (read off its plots: thesis 5.1, 5.3)
 ABLATION_PUBLISHED = {
+    "defaults-pendulum": "Not in the thesis: candidates for working defaults, on the development seeds only (0-4), "
+    "each with its hypothesis in `benchmarks/suites.py` (`DEFAULT_CANDIDATES`): observation statistics of 10 warm-up "
+    "episodes frozen inside the algorithm (`normalize_obs`, `warmup_episodes`) and standardised Monte Carlo targets, "
+    "then a tenfold actor learning rate, its linear decay, and the critic's decay too; and the best Comparing variant "
+    "of the ablations with the frozen statistics against VecNormalize's running ones. Not headline figures: those come "
+    "from fresh test seeds once the defaults are frozen.",
     "ablation-nstep": "Thesis Fig. 13 (Pendulum-v0, 100 runs): n = 50 and n = 100 learn faster than State PCAC, "
     "n = 25 (8 policies per rollout) gains nothing or loses. Here n = 50, the thesis's setting (Table 6), is the "
     "`nstep_pcac` run of the Pendulum-v1 table.",
@@ -104,7 +110,7 @@ ABLATION_PUBLISHED = {
     "its final policies below use the actor the model picks itself, the best mean return of its actors' last "
     "exploration episodes). A variant without a row below was not run.",
     "ablation-halfcheetah": "Not in the thesis, which notes the weakness of the Start State variants on HalfCheetah "
-    "(chapter 3.2, \"if the HalfCheetah lies on its back\"): Comparing Start State PCAC at the thesis's settings "
+    '(chapter 3.2, "if the HalfCheetah lies on its back"): Comparing Start State PCAC at the thesis\'s settings '
     "(`cmp_ss_pcac`, Table 6, the run of the HalfCheetah-v5 table) against training rollouts of the full 1000 steps "
     "instead of 300 with undiscounted start-state returns, so that the compared return is the evaluated one, and "
     "critic and actor steps per rollout scaled by 1000 / 300 to keep the updates per env step "
@@ -207,7 +213,9 @@ def iqm_interval(scores: np.ndarray) -> tuple[float, float, float]:
     if len(scores) < 2:
         return point, point, point
     bootstrap = IIDBootstrap(scores, seed=0)
-    interval = bootstrap.conf_int(lambda x: np.array([metrics.aggregate_iqm(x)]), reps=BOOTSTRAP_REPS, method="percentile", size=0.95)
+    interval = bootstrap.conf_int(
+        lambda x: np.array([metrics.aggregate_iqm(x)]), reps=BOOTSTRAP_REPS, method="percentile", size=0.95
+    )
     return point, float(interval[0, 0]), float(interval[1, 0])
 
 
@@ -234,7 +242,15 @@ def table(results: Path, summary: pd.DataFrame, env: str, algos: list[str], acto
     :param actors: Add the mean over actors (multi-actor runs)
     :return: A markdown table, one line per run label
     """
-    header = ["algo", "seeds", "env steps", "issue budget", "evaluations", "final eval, mean +/- std over seeds", "IQM [95% CI]"]
+    header = [
+        "algo",
+        "seeds",
+        "env steps",
+        "issue budget",
+        "evaluations",
+        "final eval, mean +/- std over seeds",
+        "IQM [95% CI]",
+    ]
     header += ["last quarter, mean +/- std over seeds"]
     header += ["mean over actors"] if actors else []
     header += ["train wall s", "train CPU s", "dates", "published"]
@@ -254,14 +270,32 @@ def table(results: Path, summary: pd.DataFrame, env: str, algos: list[str], acto
         else:
             budget_text = steps_text(budget) + (" (**shorter run**)" if rows.env_steps.min() < budget else "")
         iqm, low, high = iqm_interval(scores)
-        spread, iqm_text = (f" +/- {scores.std():.1f}", f"{iqm:.1f} [{low:.1f}, {high:.1f}]") if len(scores) > 1 else (" (1 seed)", f"{iqm:.1f}")
+        spread, iqm_text = (
+            (f" +/- {scores.std():.1f}", f"{iqm:.1f} [{low:.1f}, {high:.1f}]")
+            if len(scores) > 1
+            else (" (1 seed)", f"{iqm:.1f}")
+        )
         evaluations = f"{min(len(curve) for curve in curves)} x {int(rows.eval_episodes.min())} ep" if curves else "-"
-        cells = [f"`{algo}`", seed_list(seeds), steps_text(steps), budget_text, evaluations, f"{scores.mean():.1f}{spread}", iqm_text]
+        cells = [
+            f"`{algo}`",
+            seed_list(seeds),
+            steps_text(steps),
+            budget_text,
+            evaluations,
+            f"{scores.mean():.1f}{spread}",
+            iqm_text,
+        ]
         late = np.array([last_quarter_mean(curve) for curve in curves])
-        cells.append(f"{late.mean():.1f} +/- {late.std():.1f}" if len(late) > 1 else (f"{late.mean():.1f}" if len(late) else "-"))
+        cells.append(
+            f"{late.mean():.1f} +/- {late.std():.1f}" if len(late) > 1 else (f"{late.mean():.1f}" if len(late) else "-")
+        )
         if actors:
             over_actors = np.array([curve.actors_mean.iloc[-1] for curve in curves])
-            cells.append(f"{over_actors.mean():.1f} +/- {over_actors.std():.1f}" if len(over_actors) > 1 else f"{over_actors.mean():.1f}")
+            cells.append(
+                f"{over_actors.mean():.1f} +/- {over_actors.std():.1f}"
+                if len(over_actors) > 1
+                else f"{over_actors.mean():.1f}"
+            )
         cpu = np.mean([curve.cpu_s.iloc[-1] for curve in curves]) if curves else float("nan")
         dates = sorted(set(rows.date))
         cells += [f"{rows.wall_s.mean():.0f}", f"{cpu:.0f}", dates[0] if len(dates) == 1 else f"{dates[0]}..{dates[-1]}"]
@@ -371,7 +405,9 @@ def wall_ratio(results: Path, summary: pd.DataFrame, env: str, suites: tuple[str
         return None
     sets = ", ".join(f"`{suite}`" for suite in suites)
     td3_wall = float(rows[rows.algo == "td3"].wall_s.median())
-    by_wall = {algo: return_by_wall(load_curves(results, env, algo, sorted(rows[rows.algo == algo].seed)), td3_wall) for algo in pcvf}
+    by_wall = {
+        algo: return_by_wall(load_curves(results, env, algo, sorted(rows[rows.algo == algo].seed)), td3_wall) for algo in pcvf
+    }
     best_by_wall, best = max(pcvf, key=lambda algo: by_wall[algo]), max(pcvf, key=lambda algo: means[algo])
     counts = {algo: f"{seeds[algo]} seed{'s' if seeds[algo] > 1 else ''}" for algo in {best_by_wall, best, "td3"}}
     best_wall = float(rows[rows.algo == best].wall_s.median())
@@ -527,7 +563,11 @@ def final_policy_flips(path: Path) -> str:
     header = ["variant", "seed", "episodes", "mean return", "turned over", "mean return, turned over",
               "mean return, not turned over", "median step of turning over"]  # fmt: skip
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    runs = [(algo, *key, group) for algo, rows in episodes.groupby("algo", sort=False) for key, group in rows.groupby(["seed", "episodes"])]
+    runs = [
+        (algo, *key, group)
+        for algo, rows in episodes.groupby("algo", sort=False)
+        for key, group in rows.groupby(["seed", "episodes"])
+    ]
     for algo, seed, count, group in runs:
         over = group[group.flip_step >= 0]
         upright = group[group.flip_step < 0]
@@ -575,7 +615,9 @@ def report(results: Path, output: Path, embeddings: Path) -> str:
     ]
     envs = sorted(set(summary.env), key=lambda env: (env != PENDULUM, env))
     for env in envs:
-        algos = [algo for algo in in_suite_order(env, set(summary[summary.env == env].algo)) if suite_of(env, algo) not in ABLATIONS]
+        algos = [
+            algo for algo in in_suite_order(env, set(summary[summary.env == env].algo)) if suite_of(env, algo) not in ABLATIONS
+        ]
         if algos:
             table_text = table(results, summary, env, algos)
             parts += [f"## {env}", section(results, summary, env, algos, env, output, table_text)]
@@ -587,7 +629,11 @@ def report(results: Path, output: Path, embeddings: Path) -> str:
         labels = [spec.name for spec in SUITES[suite] if spec.name in set(summary[summary.env == env].algo)]
         if labels:
             table_text = table(results, summary, env, labels, actors=suite == "ablation-actors")
-            parts += [f"## Ablation `{suite}` ({env})", ABLATION_PUBLISHED[suite], section(results, summary, env, labels, suite, output, table_text)]
+            parts += [
+                f"## Ablation `{suite}` ({env})",
+                ABLATION_PUBLISHED[suite],
+                section(results, summary, env, labels, suite, output, table_text),
+            ]
             ratio = wall_ratio(results, summary, env, (suite,)) if env == HALFCHEETAH else None
             if ratio:
                 parts.append(ratio)

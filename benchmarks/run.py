@@ -184,7 +184,9 @@ def matched_wall(spec: Spec, rows: list[dict[str, str]]) -> Optional[float]:
     walls: dict[bool, list[float]] = {True: [], False: []}
     for other in suite:
         if other.env == spec.env:
-            walls[other.match_wall] += [float(row["wall_s"]) for row in rows if row["env"] == spec.env and row["algo"] == other.name]
+            walls[other.match_wall] += [
+                float(row["wall_s"]) for row in rows if row["env"] == spec.env and row["algo"] == other.name
+            ]
     matched = walls[True] or walls[False]
     return statistics.median(matched) if matched else None
 
@@ -402,14 +404,28 @@ def plan(args: argparse.Namespace, summary_rows: list[dict[str, str]]) -> list[R
     runs = []
     for spec in specs:
         budget = args.timesteps or spec.budget
-        eval_freq = args.eval_freq or (spec.eval_freq if spec.eval_freq and not args.timesteps else max(budget // args.n_evals, 1))
-        max_wall = args.max_wall if args.max_wall is not None else (matched_wall(spec, summary_rows) if spec.match_wall else None)
+        eval_freq = args.eval_freq or (
+            spec.eval_freq if spec.eval_freq and not args.timesteps else max(budget // args.n_evals, 1)
+        )
+        max_wall = (
+            args.max_wall if args.max_wall is not None else (matched_wall(spec, summary_rows) if spec.match_wall else None)
+        )
         if spec.match_wall and max_wall is None:
             print(f"skipping {spec.name} on {spec.env}: no finished PCVF run to match its wall-clock (or pass --max-wall)")
             continue
         seeds = args.seeds if args.seeds is not None else range(spec.seeds)
         runs += [
-            Run(spec, seed, budget, eval_freq, args.eval_episodes, max_wall, tuple(args.params), args.checkpoint_interval, args.threads)
+            Run(
+                spec,
+                seed,
+                budget,
+                eval_freq,
+                args.eval_episodes,
+                max_wall,
+                tuple(args.params),
+                args.checkpoint_interval,
+                args.threads,
+            )
             for seed in seeds
         ]
     return runs
@@ -418,7 +434,9 @@ def plan(args: argparse.Namespace, summary_rows: list[dict[str, str]]) -> list[R
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--suite", required=True, choices=sorted(SUITES), help="named run set")
-    parser.add_argument("--algos", nargs="+", default=None, help="only these labels of the suite (a key that is no label: all its entries)")
+    parser.add_argument(
+        "--algos", nargs="+", default=None, help="only these labels of the suite (a key that is no label: all its entries)"
+    )
     parser.add_argument("--seeds", type=int, nargs="+", default=None, help="default: 0 .. the issue's seed count - 1")
     parser.add_argument("--timesteps", type=int, default=None, help="budget in env steps (default: the issue's)")
     parser.add_argument("--eval-episodes", type=int, default=10, help="deterministic episodes per evaluation")
@@ -435,14 +453,22 @@ def main() -> None:
         default=None,
         help=f"local: parallel training processes (1 to {MAX_WORKERS}, default 1); ray: the embedded runtime's CPUs (default: the cores)",
     )
-    parser.add_argument("--threads", type=int, default=1, help="torch threads of each training process (the wall-clock depends on it)")
+    parser.add_argument(
+        "--threads", type=int, default=1, help="torch threads of each training process (the wall-clock depends on it)"
+    )
     parser.add_argument("--results", type=Path, default=RESULTS, help="results folder")
     parser.add_argument("--logs", type=Path, default=LOGS, help="folder of the zoo's logs (not committed)")
     parser.add_argument("--dry-run", action="store_true", help="print the commands of the unfinished runs")
-    parser.add_argument("--backend", choices=["local", "ray"], default="local", help="who trains the runs: this process, or Ray tasks")
-    parser.add_argument("--address", default=None, help="ray: the cluster's address, host:port or auto (default: an embedded runtime)")
+    parser.add_argument(
+        "--backend", choices=["local", "ray"], default="local", help="who trains the runs: this process, or Ray tasks"
+    )
+    parser.add_argument(
+        "--address", default=None, help="ray: the cluster's address, host:port or auto (default: an embedded runtime)"
+    )
     parser.add_argument("--cpus-per-run", type=int, default=1, help="ray: CPUs each run's task asks for")
-    parser.add_argument("--max-retries", type=int, default=3, help="ray: times a run lost with its worker or node is trained again")
+    parser.add_argument(
+        "--max-retries", type=int, default=3, help="ray: times a run lost with its worker or node is trained again"
+    )
     args = parser.parse_args()
     for name in ("timesteps", "n_evals", "eval_freq", "eval_episodes", "workers", "cpus_per_run"):
         if getattr(args, name) is not None and getattr(args, name) <= 0:
@@ -472,7 +498,9 @@ def main() -> None:
             from benchmarks.ray_backend import RayRunner
         except ModuleNotFoundError as error:
             parser.error(f"--backend ray needs Ray ({error}): pip install -e .[cluster]")
-        runner = RayRunner(results, logs, args.address, cpus if args.address is None else None, args.cpus_per_run, args.max_retries)
+        runner = RayRunner(
+            results, logs, args.address, cpus if args.address is None else None, args.cpus_per_run, args.max_retries
+        )
     summary_rows = read_csv(runner.summary)
     runs = plan(args, summary_rows)
     if args.dry_run:

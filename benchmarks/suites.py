@@ -261,7 +261,10 @@ def neuron_embedding(params: dict[str, str], embedding_dim: int) -> dict[str, di
     :return: ``params`` with the neuron embedding, for each initialisation of its input neuron vectors
     """
     kwargs = "dict(embedding_dim={}, input_init='{}')"
-    return {init: {**params, "embedding": "'neuron'", "embedding_kwargs": kwargs.format(embedding_dim, init)} for init in INPUT_INITS}
+    return {
+        init: {**params, "embedding": "'neuron'", "embedding_kwargs": kwargs.format(embedding_dim, init)}
+        for init in INPUT_INITS
+    }
 
 
 # The neuron embedding (Table 5's 512 neuron vectors) on the standardised State PCAC, with both initialisations of
@@ -296,11 +299,20 @@ TABLE5_EMBEDDINGS = {
 
 # Candidates for working defaults, on the dev seeds: observation statistics gathered over 10 warm-up episodes of
 # fresh networks and frozen inside the algorithm (so every stored policy keeps its meaning), standardised Monte
-# Carlo targets; then the same with a tenfold actor learning rate, against an actor too slow for a 1M budget
+# Carlo targets (-1062 at 1M on seed 0: no better than Table 1); the same with a tenfold actor learning rate,
+# against an actor too slow for a 1M budget (-132 at 150k on seed 0, then swings back to -988 and recovers); and
+# that rate decayed linearly to 0 over the budget, against the late swings (-207 at 1M on seed 0, -282 without the
+# decay); and the critic's rate decayed too, since a critic that keeps moving at full rate re-ranks the stored
+# policies and drags the actor with it
 INTERNAL_NORMALIZATION = {"normalize_obs": "True", "warmup_episodes": "10", "normalize_targets": "True"}
 DEFAULT_CANDIDATES = {
-    "norm_warmup": INTERNAL_NORMALIZATION,
-    "norm_warmup-lr1e-3": {**INTERNAL_NORMALIZATION, "learning_rate": "1e-3"},
+    "norm_warmup": (INTERNAL_NORMALIZATION, 1),
+    "norm_warmup-lr1e-3": ({**INTERNAL_NORMALIZATION, "learning_rate": "1e-3"}, 5),
+    "norm_warmup-lin_lr1e-3": ({**INTERNAL_NORMALIZATION, "learning_rate": "'lin_1e-3'"}, 5),
+    "norm_warmup-lin_lr1e-3-lin_critic_lr": (
+        {**INTERNAL_NORMALIZATION, "learning_rate": "'lin_1e-3'", "critic_learning_rate": "'lin_1e-3'"},
+        5,
+    ),
 }
 
 ZOO_PENDULUM_BUDGETS = {"td3": 20_000, "ddpg": 20_000, "sac": 20_000, "ppo": 100_000, "ars": 2_000_000}
@@ -325,18 +337,46 @@ SUITES: dict[str, list[Spec]] = {
     # actors are runs of ablation-comparing-2M; eight on 5 seeds, as a candidate for the Pendulum target
     "ablation-actors": [best_comparing_2m(n, seeds=5 if n in (1, 4, 8) else 3) for n in (1, 2, 4, 8, 16)],
     "defaults-pendulum": [
-        Spec(PENDULUM, "pcac", 1_000_000, label=f"pcac-{name}", params=params, seeds=3) for name, params in DEFAULT_CANDIDATES.items()
+        *(
+            Spec(PENDULUM, "pcac", 1_000_000, label=f"pcac-{name}", params=params, seeds=seeds)
+            for name, (params, seeds) in DEFAULT_CANDIDATES.items()
+        ),
+        # The best Comparing variant of the ablations (VecNormalize's running statistics, linear decay of both
+        # learning rates) with the statistics frozen after the warm-up inside the algorithm instead: the choice
+        # of how statistics relate to stored policies, measured against the committed VecNormalize runs
+        Spec(
+            PENDULUM,
+            "cmp_ss_pcac",
+            1_000_000,
+            label="cmp_ss_pcac-norm_warmup-lin_lr_both",
+            params={"normalize_obs": "True", "warmup_episodes": "10", **LINEAR_ACTOR_AND_CRITIC_LR},
+            seeds=3,
+        ),
+        Spec(
+            PENDULUM,
+            "cmp_ss_pcac",
+            1_000_000,
+            label="cmp_ss_pcac-norm_obs-lin_lr_both",
+            params=NORM_OBS_LINEAR_ACTOR_AND_CRITIC_LR,
+            seeds=3,
+        ),
     ],
     "ablation-pcac": [
         Spec(PENDULUM, "pcac", 1_000_000, seeds=3),
-        *(Spec(PENDULUM, "pcac", 1_000_000, label=f"pcac-{name}", params=params, seeds=3) for name, params in PCAC_CHANGES.items()),
+        *(
+            Spec(PENDULUM, "pcac", 1_000_000, label=f"pcac-{name}", params=params, seeds=3)
+            for name, params in PCAC_CHANGES.items()
+        ),
         # The one change that moved State PCAC off its untrained level at 1M, at the 2M steps of the State PCAC target
         Spec(PENDULUM, "pcac", 2_000_000, label="pcac-normalized-2M", params=NORMALIZED),
         Spec(PENDULUM, "pcac", 2_000_000, label="pcac-normalized-lin_lr-2M", params=NORMALIZED_LINEAR_ACTOR_LR),
     ],
     "ablation-comparing": [
         Spec(PENDULUM, "cmp_ss_pcac", 1_000_000, seeds=3),
-        *(Spec(PENDULUM, "cmp_ss_pcac", 1_000_000, label=f"cmp_ss_pcac-{name}", params=params, seeds=3) for name, params in COMPARING_CHANGES.items()),
+        *(
+            Spec(PENDULUM, "cmp_ss_pcac", 1_000_000, label=f"cmp_ss_pcac-{name}", params=params, seeds=3)
+            for name, params in COMPARING_CHANGES.items()
+        ),
     ],
     "ablation-comparing-2M": [
         Spec(PENDULUM, "cmp_ss_pcac", 2_000_000, label="cmp_ss_pcac-2M"),
@@ -371,7 +411,10 @@ SUITES: dict[str, list[Spec]] = {
     ],
     "ablation-halfcheetah": [
         Spec(HALFCHEETAH, "cmp_ss_pcac", 3_000_000, seeds=3),
-        *(Spec(HALFCHEETAH, "cmp_ss_pcac", 3_000_000, label=f"cmp_ss_pcac-{name}", params=params, seeds=3) for name, params in HALFCHEETAH_CHANGES.items()),
+        *(
+            Spec(HALFCHEETAH, "cmp_ss_pcac", 3_000_000, label=f"cmp_ss_pcac-{name}", params=params, seeds=3)
+            for name, params in HALFCHEETAH_CHANGES.items()
+        ),
         # The thesis's best comparing variant on HalfCheetah (chapter 5.2: the State variant, whose critic also sees
         # states; here 1833.2 on 2 seeds at 3M against 1121.6 for the Start State one) with the standardisation that
         # lifted the Start State variant to 2382.2
@@ -379,17 +422,40 @@ SUITES: dict[str, list[Spec]] = {
         Spec(HALFCHEETAH, "cmp_pcac", 3_000_000, label="cmp_pcac-norm_obs", params=HALFCHEETAH_NORM_OBS, seeds=3),
     ],
     "ablation-embeddings": [
-        Spec(PENDULUM, "pcac", 2_000_000, label=f"pcac-{name}-2M", params=params, seeds=3) for name, params in TABLE5_EMBEDDINGS.items()
+        Spec(PENDULUM, "pcac", 2_000_000, label=f"pcac-{name}-2M", params=params, seeds=3)
+        for name, params in TABLE5_EMBEDDINGS.items()
     ],
     "ablation-probes": [
         Spec(PENDULUM, "cmp_ss_pcac", 1_000_000, seeds=3),
-        *(Spec(PENDULUM, "cmp_ss_pcac", 1_000_000, label=f"cmp_ss_pcac-{name}", params=params, seeds=3) for name, params in PROBE_CHANGES.items()),
-        *(Spec(PENDULUM, "pcac", 2_000_000, label=f"pcac-normalized-probes{n}-2M", params=params, seeds=3) for n, params in NORMALIZED_PROBES.items()),
-        *(Spec(PENDULUM, "pcac", 2_000_000, label=f"pcac-normalized-neuron-{init}-2M", params=params, seeds=3) for init, params in NORMALIZED_NEURON.items()),
-        *(Spec(PENDULUM, "cmp_ss_pcac", 2_000_000, label=f"cmp_ss_pcac-lin_lr_both-neuron-{init}-2M", params=params, seeds=3) for init, params in COMPARING_NEURON.items()),
+        *(
+            Spec(PENDULUM, "cmp_ss_pcac", 1_000_000, label=f"cmp_ss_pcac-{name}", params=params, seeds=3)
+            for name, params in PROBE_CHANGES.items()
+        ),
+        *(
+            Spec(PENDULUM, "pcac", 2_000_000, label=f"pcac-normalized-probes{n}-2M", params=params, seeds=3)
+            for n, params in NORMALIZED_PROBES.items()
+        ),
+        *(
+            Spec(PENDULUM, "pcac", 2_000_000, label=f"pcac-normalized-neuron-{init}-2M", params=params, seeds=3)
+            for init, params in NORMALIZED_NEURON.items()
+        ),
+        *(
+            Spec(PENDULUM, "cmp_ss_pcac", 2_000_000, label=f"cmp_ss_pcac-lin_lr_both-neuron-{init}-2M", params=params, seeds=3)
+            for init, params in COMPARING_NEURON.items()
+        ),
     ],
 }
-ABLATIONS = ("ablation-nstep", "ablation-actors", "ablation-pcac", "ablation-comparing", "ablation-comparing-2M", "ablation-probes", "ablation-embeddings", "ablation-halfcheetah")
+ABLATIONS = (
+    "defaults-pendulum",
+    "ablation-nstep",
+    "ablation-actors",
+    "ablation-pcac",
+    "ablation-comparing",
+    "ablation-comparing-2M",
+    "ablation-probes",
+    "ablation-embeddings",
+    "ablation-halfcheetah",
+)
 
 
 def find_spec(env: str, label: str) -> Optional[Spec]:

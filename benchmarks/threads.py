@@ -62,7 +62,10 @@ def main() -> None:
     for repeat in range(args.repeats):
         for threads in args.threads:
             seconds[threads].append(training_seconds(spec, args.timesteps, threads))
-        print(f"repeat {repeat}: " + ", ".join(f"{threads} threads {values[-1]:.1f} s" for threads, values in seconds.items()), flush=True)
+        print(
+            f"repeat {repeat}: " + ", ".join(f"{threads} threads {values[-1]:.1f} s" for threads, values in seconds.items()),
+            flush=True,
+        )
 
     per_100k = {threads: float(np.median(values)) * 1e5 / args.timesteps for threads, values in seconds.items()}
     speedup = {threads: float(np.median(np.array(seconds[1]) / np.array(values))) for threads, values in seconds.items()}

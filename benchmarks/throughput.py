@@ -201,7 +201,9 @@ def main() -> None:
     for repeat in range(args.repeats):
         runs["td3"].append(in_fresh_process(measure_td3, args.td3_steps, args.threads, repeat))
         runs["pcac"].append(in_fresh_process(measure_pcac, args.pcac_steps, args.threads, repeat))
-        print(f"repeat {repeat}: TD3 {runs['td3'][-1]['steps_per_s']:.0f} steps/s, PCAC {runs['pcac'][-1]['steps_per_s']:.0f} steps/s")
+        print(
+            f"repeat {repeat}: TD3 {runs['td3'][-1]['steps_per_s']:.0f} steps/s, PCAC {runs['pcac'][-1]['steps_per_s']:.0f} steps/s"
+        )
     buffer = in_fresh_process(measure_buffer, args.threads, 0)
 
     def median(name: str, key: str) -> float:
@@ -213,9 +215,8 @@ def main() -> None:
     paired = [p["steps_per_s"] / t["steps_per_s"] for p, t in zip(runs["pcac"], runs["td3"])]
     paired_cpu = [p["cpu_steps_per_s"] / t["cpu_steps_per_s"] for p, t in zip(runs["pcac"], runs["td3"])]
     results = {
-        "command": "python -m benchmarks.throughput " + " ".join(
-            f"--{key.replace('_', '-')} {value}" for key, value in vars(args).items() if key != "output"
-        ),
+        "command": "python -m benchmarks.throughput "
+        + " ".join(f"--{key.replace('_', '-')} {value}" for key, value in vars(args).items() if key != "output"),
         "date": datetime.date.today().isoformat(),
         "machine": {"cpus": os.cpu_count(), "processor": platform.processor(), "python": platform.python_version()},
         "env": ENV_ID,

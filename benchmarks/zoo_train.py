@@ -98,7 +98,9 @@ def main() -> None:
     parser.add_argument("--curve", type=Path, required=True, help="learning-curve CSV to write")
     parser.add_argument("--max-wall", type=float, default=None, help="training-time limit in seconds")
     parser.add_argument("--checkpoints", type=Path, default=None, help="checkpoint folder (resumed if it holds one)")
-    parser.add_argument("--checkpoint-interval", type=float, default=CHECKPOINT_INTERVAL_S, help="least training seconds between checkpoints")
+    parser.add_argument(
+        "--checkpoint-interval", type=float, default=CHECKPOINT_INTERVAL_S, help="least training seconds between checkpoints"
+    )
     args, zoo_args = parser.parse_known_args()
     if args.checkpoint_interval < 0:
         parser.error(f"--checkpoint-interval must be >= 0, got {args.checkpoint_interval}")

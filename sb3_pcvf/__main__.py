@@ -22,8 +22,13 @@ ALGORITHMS: dict[str, tuple[str, Callable[[str, int, int], BaseAlgorithm]]] = {
     "cmp_ss_pcac": (
         "Comparing Start State PCAC",
         lambda env, seed, verbose: ComparingPCAC(
-            "MlpPolicy", env, value_input="start_state", embedding_kwargs=dict(n_probes=256), buffer_size=1000,
-            seed=seed, verbose=verbose,
+            "MlpPolicy",
+            env,
+            value_input="start_state",
+            embedding_kwargs=dict(n_probes=256),
+            buffer_size=1000,
+            seed=seed,
+            verbose=verbose,
         ),  # fmt: skip
     ),
     "pcac": ("State PCAC", lambda env, seed, verbose: PCAC("MlpPolicy", env, seed=seed, verbose=verbose)),

@@ -29,7 +29,6 @@ from sb3_pcvf import (
     hyperparams_opt,
 )
 
-
 PCVF_ALGOS: dict[str, type[BaseAlgorithm]] = {
     "pcac": PCAC,
     "ss_pcac": StartStatePCAC,

@@ -30,7 +30,12 @@ from sb3_pcvf.zoo import register  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
 # Tiny networks and few gradient steps: the runner, not the learning, is under test
-TINY = ["policy_kwargs:dict(net_arch=dict(pi=[8],vf=[16]))", "embedding_kwargs:dict(n_probes=4)", "critic_steps:1", "actor_steps:1"]
+TINY = [
+    "policy_kwargs:dict(net_arch=dict(pi=[8],vf=[16]))",
+    "embedding_kwargs:dict(n_probes=4)",
+    "critic_steps:1",
+    "actor_steps:1",
+]
 
 
 def runner_command(tmp_path: Path, timesteps: int, *extra: str) -> list[str]:
@@ -53,7 +58,13 @@ def test_tiny_run_writes_curve_and_summary_then_is_skipped(tmp_path):
     summary = read_csv(tmp_path / "results" / "summary.csv")
     assert len(summary) == 1 and list(summary[0]) == SUMMARY_COLUMNS
     row = summary[0]
-    assert (row["env"], row["algo"], row["seed"], row["env_steps"], row["eval_episodes"]) == ("Pendulum-v1", "pcac", "0", "400", "2")
+    assert (row["env"], row["algo"], row["seed"], row["env_steps"], row["eval_episodes"]) == (
+        "Pendulum-v1",
+        "pcac",
+        "0",
+        "400",
+        "2",
+    )
     assert float(row["wall_s"]) >= 0 and float(row["eval_mean"]) < 0
     curve = read_csv(tmp_path / "results" / "Pendulum-v1" / "pcac" / "seed0.csv")
     assert list(curve[0]) == CURVE_COLUMNS
@@ -137,13 +148,17 @@ def test_threads_reach_the_training_command_but_not_what_a_checkpoint_must_match
 
 
 def test_bad_thread_count_is_refused(tmp_path):
-    result = subprocess.run([*runner_command(tmp_path, 400, "--threads", "0"), "--dry-run"], cwd=ROOT, capture_output=True, text=True)
+    result = subprocess.run(
+        [*runner_command(tmp_path, 400, "--threads", "0"), "--dry-run"], cwd=ROOT, capture_output=True, text=True
+    )
     assert result.returncode == 2 and "--threads must be in [1, " in result.stderr
 
 
 def test_latest_checkpoint_is_the_complete_one_the_pointer_names(tmp_path):
     assert latest_checkpoint(tmp_path) is None
-    model = PCAC("MlpPolicy", "Pendulum-v1", embedding_kwargs=dict(n_probes=4), policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16])))
+    model = PCAC(
+        "MlpPolicy", "Pendulum-v1", embedding_kwargs=dict(n_probes=4), policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16]))
+    )
     model.learn(400)
     first = save_checkpoint(tmp_path, model, "Pendulum-v1", wall_s=1.5, cpu_s=1.0)
     assert latest_checkpoint(tmp_path) == first and first.env_steps == 400
@@ -204,7 +219,16 @@ def test_every_ablation_change_reaches_the_model(tmp_path, monkeypatch, spec):
     parser.add_argument("-params", nargs="+", action=StoreDict, default={})
     params = parser.parse_args(["-params", *(f"{name}:{value}" for name, value in spec.params.items())]).params
     manager = PCVFExperimentManager(
-        argparse.Namespace(), spec.key, spec.env, str(tmp_path), hyperparams=params, eval_freq=-1, n_timesteps=1000, seed=0, verbose=0, device="cpu"
+        argparse.Namespace(),
+        spec.key,
+        spec.env,
+        str(tmp_path),
+        hyperparams=params,
+        eval_freq=-1,
+        n_timesteps=1000,
+        seed=0,
+        verbose=0,
+        device="cpu",
     )
     model, _ = manager.setup_experiment()
     for name, value in params.items():
@@ -255,7 +279,17 @@ def test_algos_select_labels_and_keys_without_a_label(suite, algos, expected):
 
 def test_summary_append_keeps_whole_rows(tmp_path):
     path = tmp_path / "summary.csv"
-    row = dict(env="Pendulum-v1", algo="td3", seed=0, env_steps=20000, wall_s=1.5, eval_mean=-150.0, eval_std=80.0, eval_episodes=10, date="2026-01-01")
+    row = dict(
+        env="Pendulum-v1",
+        algo="td3",
+        seed=0,
+        env_steps=20000,
+        wall_s=1.5,
+        eval_mean=-150.0,
+        eval_std=80.0,
+        eval_episodes=10,
+        date="2026-01-01",
+    )
     append_summary(path, row)
     append_summary(path, {**row, "seed": 1})
     lines = path.read_text().splitlines()
@@ -271,14 +305,25 @@ def test_is_done_and_matched_wall():
     walled = Run(spec, seed=0, budget=20_000, eval_freq=1000, eval_episodes=10, max_wall_s=100.0)
     assert walled.is_done([{**row, "env_steps": "5000"}])
     td3 = next(spec for spec in SUITES["halfcheetah"] if spec.key == "td3")
-    rows = [dict(env="HalfCheetah-v5", algo=algo, wall_s=wall) for algo, wall in (("cmp_pcac", "100"), ("nstep_pcac", "300"), ("cmp_ss_pcac-norm_obs", "9"))]
+    rows = [
+        dict(env="HalfCheetah-v5", algo=algo, wall_s=wall)
+        for algo, wall in (("cmp_pcac", "100"), ("nstep_pcac", "300"), ("cmp_ss_pcac-norm_obs", "9"))
+    ]
     rows.append(dict(env="Pendulum-v1", algo="td3", wall_s="7"))
     assert matched_wall(td3, rows) == 200.0 and matched_wall(td3, []) is None
     # Once a baseline seed has finished, the others (PPO's too) train as long as it did, whatever PCVF runs finish since
     rows.append(dict(env="HalfCheetah-v5", algo="td3", wall_s="150"))
     ppo = next(spec for spec in SUITES["halfcheetah"] if spec.key == "ppo")
     assert matched_wall(td3, rows) == 150.0 and matched_wall(ppo, rows) == 150.0
-    nstep = Run(SUITES["ablation-nstep"][0], seed=3, budget=1000, eval_freq=100, eval_episodes=10, max_wall_s=5.0, extra_params=("tau:1.0",))
+    nstep = Run(
+        SUITES["ablation-nstep"][0],
+        seed=3,
+        budget=1000,
+        eval_freq=100,
+        eval_episodes=10,
+        max_wall_s=5.0,
+        extra_params=("tau:1.0",),
+    )
     command = nstep.command(Path("c.csv"), Path("logs"))
     assert command[command.index("--algo") + 1] == "nstep_pcac" and command[command.index("--seed") + 1] == "3"
     assert command[command.index("--max-wall") + 1] == "5.0" and command[-3:] == ["-params", "n_steps:25", "tau:1.0"]
@@ -312,7 +357,13 @@ def test_wall_limit_stops_training(tmp_path):
 
     from sb3_pcvf import PCAC
 
-    model = PCAC("MlpPolicy", "Pendulum-v1", embedding_kwargs=dict(n_probes=4), policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16])), seed=0)
+    model = PCAC(
+        "MlpPolicy",
+        "Pendulum-v1",
+        embedding_kwargs=dict(n_probes=4),
+        policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16])),
+        seed=0,
+    )
     callback = TimedEvalCallback(make_vec_env("Pendulum-v1"), 1000, 1, tmp_path / "curve.csv", max_wall_s=0.0)
     model.learn(100_000, callback=callback)
     assert model.num_timesteps < 100_000
@@ -345,7 +396,9 @@ def test_report_from_fake_csvs(tmp_path):
     for seed in range(3):
         rows.append(write_fake_run(results, "HalfCheetah-v5", "cmp_pcac", seed, list(range(0, 3_000_001, 150_000)), 3000.0))
         rows.append(write_fake_run(results, "HalfCheetah-v5", "td3", seed, list(range(0, 300_001, 25_000)), 6000.0))
-    rows.append(write_fake_run(results, "HalfCheetah-v5", "cmp_ss_pcac-norm_obs", 0, list(range(0, 3_000_001, 150_000)), 4500.0))
+    rows.append(
+        write_fake_run(results, "HalfCheetah-v5", "cmp_ss_pcac-norm_obs", 0, list(range(0, 3_000_001, 150_000)), 4500.0)
+    )
     for row in rows:
         append_summary(results / "summary.csv", row)
     embeddings = tmp_path / "RESULTS_embeddings.md"
@@ -361,12 +414,20 @@ def test_report_from_fake_csvs(tmp_path):
     assert "--suite pendulum-pcvf --algos pcac --seeds 0 1 2 3 4 --timesteps 200000" in text
     assert "rl-zoo3 benchmark.md" in text and "thesis" in text
     # TD3 trains 24 s (12 evaluations 2 s apart), cmp_pcac 40 s: compared at 24 s, and at its end
-    by_wall = np.mean([curve.eval_mean.iloc[12] for curve in report.load_curves(results, "HalfCheetah-v5", "cmp_pcac", [0, 1, 2])])
+    by_wall = np.mean(
+        [curve.eval_mean.iloc[12] for curve in report.load_curves(results, "HalfCheetah-v5", "cmp_pcac", [0, 1, 2])]
+    )
     summary = report.load_summary(results)
     halfcheetah_only = report.wall_ratio(results, summary, "HalfCheetah-v5", ("halfcheetah",))
-    assert f"best PCVF run of `halfcheetah` by then (`cmp_pcac`, {by_wall:.1f}, 3 seeds: each seed's last evaluation at or before 24 s" in halfcheetah_only
+    assert (
+        f"best PCVF run of `halfcheetah` by then (`cmp_pcac`, {by_wall:.1f}, 3 seeds: each seed's last evaluation at or before 24 s"
+        in halfcheetah_only
+    )
     assert f"over TD3 (6000.0, 3 seeds, final evaluations): **{by_wall / 6000:.2f}**" in halfcheetah_only
-    assert "(40 s, 1.7x TD3's time), best PCVF run of `halfcheetah` (`cmp_pcac`, 3000.0, 3 seeds) over TD3: **0.50**" in halfcheetah_only
+    assert (
+        "(40 s, 1.7x TD3's time), best PCVF run of `halfcheetah` (`cmp_pcac`, 3000.0, 3 seeds) over TD3: **0.50**"
+        in halfcheetah_only
+    )
     # The headline takes the best of both HalfCheetah sets: the ablation's norm_obs run
     headline, ablations = text.split("## Ablation", 1)
     norm_obs_by_wall = report.load_curves(results, "HalfCheetah-v5", "cmp_ss_pcac-norm_obs", [0])[0].eval_mean.iloc[12]
@@ -376,7 +437,9 @@ def test_report_from_fake_csvs(tmp_path):
     assert headline.count("At equal training wall-clock") == 1  # none for Pendulum-v1
     # The HalfCheetah ablation's own runs against the same TD3; the Pendulum ablations get no ratio
     norm_obs = ablations.split("## Ablation `ablation-halfcheetah`")[1]
-    assert f"best PCVF run of `ablation-halfcheetah` by then (`cmp_ss_pcac-norm_obs`, {norm_obs_by_wall:.1f}, 1 seed:" in norm_obs
+    assert (
+        f"best PCVF run of `ablation-halfcheetah` by then (`cmp_ss_pcac-norm_obs`, {norm_obs_by_wall:.1f}, 1 seed:" in norm_obs
+    )
     assert "best PCVF run of `ablation-halfcheetah` (`cmp_ss_pcac-norm_obs`, 4500.0, 1 seed) over TD3: **0.75**" in norm_obs
     assert ablations.count("At equal training wall-clock") == 1
     assert "-220.0 +/- 0.0" in text  # mean over actors of the 2-actor run

@@ -26,7 +26,12 @@ from benchmarks.run import SUMMARY_COLUMNS, RunKilled, append_summary, read_csv
 ROOT = Path(__file__).resolve().parent.parent
 RAY = str(Path(sys.executable).with_name("ray"))
 # Tiny networks and few gradient steps: the dispatch, not the learning, is under test
-TINY = ["policy_kwargs:dict(net_arch=dict(pi=[8],vf=[16]))", "embedding_kwargs:dict(n_probes=4)", "critic_steps:1", "actor_steps:1"]
+TINY = [
+    "policy_kwargs:dict(net_arch=dict(pi=[8],vf=[16]))",
+    "embedding_kwargs:dict(n_probes=4)",
+    "critic_steps:1",
+    "actor_steps:1",
+]
 # Ray replaces 127.0.0.1 by the machine's outward address; another loopback address keeps the cluster on this machine
 HOST = "127.0.0.2"
 BUDGET, EVAL_FREQ = 20_000, 2000
@@ -84,7 +89,9 @@ def cluster() -> Iterator[str]:
     address = f"{HOST}:{free_port()}"
     nodes = []
     try:
-        nodes.append(start_node(temp_dir, "head", "--head", f"--port={address.rsplit(':', 1)[1]}", "--include-dashboard=false"))
+        nodes.append(
+            start_node(temp_dir, "head", "--head", f"--port={address.rsplit(':', 1)[1]}", "--include-dashboard=false")
+        )
         nodes.append(start_node(temp_dir, "worker", f"--address={address}"))
         yield address
     finally:
@@ -114,7 +121,9 @@ def test_run_lost_with_its_worker_is_retried_from_its_checkpoint(tmp_path, clust
     with open(tmp_path / "runner.out", "w") as output:
         runner = subprocess.Popen(command, cwd=ROOT, stdout=output, stderr=subprocess.STDOUT, env=ENV, start_new_session=True)
     try:
-        wait_for(lambda: latest_checkpoint(log_folder / "checkpoints") is not None or runner.poll() is not None, 120, "a checkpoint")
+        wait_for(
+            lambda: latest_checkpoint(log_folder / "checkpoints") is not None or runner.poll() is not None, 120, "a checkpoint"
+        )
         assert runner.poll() is None, (tmp_path / "runner.out").read_text()
         # The Ray worker running seed 0 dies; its training process goes with it
         trainer = training_process(log_folder)
@@ -160,7 +169,11 @@ def test_lost_runs_are_told_from_failed_ones():
         assert is_lost(error)
     # What ray.get raises: the task's error, also an instance of its cause's class
     assert is_lost(task_error(RunKilled("exited with -9")).as_instanceof_cause())
-    for error in (task_error(RuntimeError("exited with 1")), task_error(RuntimeError("stopped at 200 env steps")), TaskCancelledError()):
+    for error in (
+        task_error(RuntimeError("exited with 1")),
+        task_error(RuntimeError("stopped at 200 env steps")),
+        TaskCancelledError(),
+    ):
         assert not is_lost(error)
 
 

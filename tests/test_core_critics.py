@@ -11,7 +11,9 @@ POLICY = FunctionalPolicy(obs_dim=3, action_dim=2, hidden_sizes=[5])
 @pytest.mark.parametrize("state_dim, action_dim", [(3, 0), (3, 2), (0, 0)])
 @pytest.mark.parametrize("hidden_sizes", [[], [8], [8, 6]])
 def test_critic_is_an_mlp_over_the_concatenation(state_dim, action_dim, hidden_sizes):
-    critic = PolicyConditionedCritic(make_embedding("fingerprint", POLICY, {"n_probes": 4}), state_dim, action_dim, hidden_sizes)
+    critic = PolicyConditionedCritic(
+        make_embedding("fingerprint", POLICY, {"n_probes": 4}), state_dim, action_dim, hidden_sizes
+    )
     embeddings = th.randn(6, critic.embedding.embedding_size)
     obs = th.randn(6, 3) if state_dim else None
     actions = th.randn(6, 2) if action_dim else None

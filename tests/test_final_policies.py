@@ -31,7 +31,12 @@ from benchmarks.run import read_csv  # noqa: E402
 from sb3_pcvf import PCAC  # noqa: E402
 
 ROOT = Path(__file__).resolve().parent.parent
-TINY = ["policy_kwargs:dict(net_arch=dict(pi=[8],vf=[16]))", "embedding_kwargs:dict(n_probes=4)", "critic_steps:1", "actor_steps:1"]
+TINY = [
+    "policy_kwargs:dict(net_arch=dict(pi=[8],vf=[16]))",
+    "embedding_kwargs:dict(n_probes=4)",
+    "critic_steps:1",
+    "actor_steps:1",
+]
 
 
 @pytest.fixture(scope="module")
@@ -83,13 +88,17 @@ def seeded_env(seed: int):
 
 def test_several_actors_are_evaluated_with_the_one_chosen_on_other_episodes(tmp_path):
     policy_kwargs = dict(net_arch=dict(pi=[8], vf=[16]))
-    model = PCAC("MlpPolicy", "Pendulum-v1", n_actors=3, embedding_kwargs=dict(n_probes=4), policy_kwargs=policy_kwargs, seed=0)
+    model = PCAC(
+        "MlpPolicy", "Pendulum-v1", n_actors=3, embedding_kwargs=dict(n_probes=4), policy_kwargs=policy_kwargs, seed=0
+    )
     model.learn(400)
     model_path = tmp_path / "Pendulum-v1.zip"
     model.save(model_path)
     returns, _ = evaluate_saved(model_path, "pcac", "Pendulum-v1", episodes=3, eval_seed=5)
     # The actor is the best on the episodes of the next evaluation seed; it is scored on the evaluation seed's
-    selection = [evaluate_policy(pinned(model_path, k), seeded_env(6), n_eval_episodes=SELECTION_EPISODES)[0] for k in range(3)]
+    selection = [
+        evaluate_policy(pinned(model_path, k), seeded_env(6), n_eval_episodes=SELECTION_EPISODES)[0] for k in range(3)
+    ]
     chosen = int(np.argmax(selection))
     expected, _ = evaluate_policy(pinned(model_path, chosen), seeded_env(5), n_eval_episodes=3, return_episode_rewards=True)
     np.testing.assert_allclose(returns, expected)
@@ -135,7 +144,10 @@ def test_report_table_sets_the_runs_own_final_evaluation_beside_the_re_evaluatio
     text = report.final_policies(path, summary)
     assert "`python -m benchmarks.final_policies --algos pcac --episodes 100`" in text and "evaluation seed 1000" in text
     line = next(line for line in text.splitlines() if line.startswith("| Pendulum-v1 | `pcac`"))
-    assert line == "| Pendulum-v1 | `pcac` | 0,1 | 100 | -200.0 +/- 50.0 | **-230.0 +/- 70.0** | -160.0, -300.0 | -450.0 | 2026-12-16 |"
+    assert (
+        line
+        == "| Pendulum-v1 | `pcac` | 0,1 | 100 | -200.0 +/- 50.0 | **-230.0 +/- 70.0** | -160.0, -300.0 | -450.0 | 2026-12-16 |"
+    )
     # One seed: no spread to show
     pd.read_csv(path).assign(algo="td3").head(1).to_csv(path, index=False)
     line = next(line for line in report.final_policies(path, summary.assign(algo="td3")).splitlines() if "| `td3`" in line)
@@ -166,7 +178,13 @@ def test_pendulum_angles_record_the_start_state_and_a_fall():
 
 
 def test_halfcheetah_episodes_are_recorded_by_the_re_evaluation(tmp_path):
-    model = PCAC("MlpPolicy", "HalfCheetah-v5", embedding_kwargs=dict(n_probes=4), policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16])), seed=0)
+    model = PCAC(
+        "MlpPolicy",
+        "HalfCheetah-v5",
+        embedding_kwargs=dict(n_probes=4),
+        policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16])),
+        seed=0,
+    )
     model.learn(300)
     model.save(tmp_path / "HalfCheetah-v5.zip")
     returns, records = evaluate_saved(tmp_path / "HalfCheetah-v5.zip", "pcac", "HalfCheetah-v5", episodes=2, eval_seed=5)

@@ -64,7 +64,9 @@ def test_normalizer_statistics_and_folding():
 )
 def test_warm_up_then_frozen_statistics(algo_class, options):
     recorder = RecordObservations(gym.make("Pendulum-v1"))
-    model = algo_class("MlpPolicy", make_vec_env(lambda: recorder), normalize_obs=True, warmup_episodes=2, **TINY, **options, seed=0)
+    model = algo_class(
+        "MlpPolicy", make_vec_env(lambda: recorder), normalize_obs=True, warmup_episodes=2, **TINY, **options, seed=0
+    )
     updates = []
     train = model.train
     model.train = lambda: (updates.append(model.num_timesteps), train())  # type: ignore[method-assign]
@@ -137,7 +139,9 @@ def test_models_saved_before_the_options_load_as_they_trained(tmp_path):
     np.testing.assert_array_equal(loaded.predict(obs)[0], model.predict(obs)[0])
 
 
-@pytest.mark.parametrize("options, match", [(dict(normalize_obs=True), "warmup_episodes >= 1"), (dict(warmup_episodes=-1), "warmup_episodes")])
+@pytest.mark.parametrize(
+    "options, match", [(dict(normalize_obs=True), "warmup_episodes >= 1"), (dict(warmup_episodes=-1), "warmup_episodes")]
+)
 def test_bad_warm_up_options(options, match):
     with pytest.raises(ValueError, match=match):
         PCAC("MlpPolicy", "Pendulum-v1", **options)

@@ -107,7 +107,9 @@ def site(tmp_path_factory) -> Path:
         if not (setuptools_dir / "command" / "bdist_wheel.py").is_file():  # built in since setuptools 70.1
             missing.append("wheel")
     if missing:
-        pytest.skip(f"cannot build a wheel offline: {', '.join(missing)} not installed (the build runs with --no-build-isolation)")
+        pytest.skip(
+            f"cannot build a wheel offline: {', '.join(missing)} not installed (the build runs with --no-build-isolation)"
+        )
     tmp = tmp_path_factory.mktemp("wheel")
     # Build outside the checkout: no build/ or egg-info left in the repository, no stale build/lib in the wheel
     extra_config = tmp / "build.cfg"
@@ -116,14 +118,19 @@ def site(tmp_path_factory) -> Path:
     pip = [sys.executable, "-m", "pip", "--disable-pip-version-check", "--no-input"]
     build = subprocess.run(
         [*pip, "wheel", "--no-deps", "--no-build-isolation", "-w", str(tmp / "dist"), str(ROOT)],
-        env=env, capture_output=True, text=True, timeout=600,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=600,
     )
     assert build.returncode == 0, build.stdout + build.stderr
     wheels = list((tmp / "dist").glob("sb3_pcvf-*.whl"))
     assert len(wheels) == 1, wheels
     install = subprocess.run(
         [*pip, "install", "--no-deps", "--no-index", "--target", str(tmp / "site"), str(wheels[0])],
-        capture_output=True, text=True, timeout=600,
+        capture_output=True,
+        text=True,
+        timeout=600,
     )
     assert install.returncode == 0, install.stdout + install.stderr
     return tmp / "site"

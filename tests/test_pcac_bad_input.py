@@ -75,7 +75,12 @@ def test_multi_discrete_actions_rejected():
 
 @pytest.mark.parametrize(
     "low, high",
-    [(-np.inf, np.inf), (0.0, np.inf), (-np.inf, 1.0), (np.array([-1.0, -1.0], np.float32), np.array([1.0, np.inf], np.float32))],
+    [
+        (-np.inf, np.inf),
+        (0.0, np.inf),
+        (-np.inf, 1.0),
+        (np.array([-1.0, -1.0], np.float32), np.array([1.0, np.inf], np.float32)),
+    ],
 )
 def test_unbounded_action_spaces_rejected(low, high):
     env = DictObsEnv()

@@ -15,7 +15,13 @@ TINY = dict(
     critic_steps=2,
     actor_steps=2,
 )
-EMBEDDING_KWARGS = {"flat": {}, "linear": {"embedding_dim": 6}, "fingerprint": {"n_probes": 4}, "random_probes": {"n_probes": 4}, "neuron": {"embedding_dim": 4}}
+EMBEDDING_KWARGS = {
+    "flat": {},
+    "linear": {"embedding_dim": 6},
+    "fingerprint": {"n_probes": 4},
+    "random_probes": {"n_probes": 4},
+    "neuron": {"embedding_dim": 4},
+}
 
 
 @pytest.mark.parametrize("value_input", ["state", "start_state", "state_action"])

@@ -5,7 +5,9 @@ from stable_baselines3.common.env_util import make_vec_env
 
 from sb3_pcvf import PCAC
 
-TINY = dict(policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16])), embedding_kwargs=dict(n_probes=4), critic_steps=2, actor_steps=2)
+TINY = dict(
+    policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16])), embedding_kwargs=dict(n_probes=4), critic_steps=2, actor_steps=2
+)
 
 
 @pytest.mark.parametrize("value_input", ["state", "start_state", "state_action"])
@@ -21,12 +23,16 @@ def test_save_load_predictions_and_parameters(tmp_path, value_input):
     np.testing.assert_array_equal(loaded.predict(obs, deterministic=True)[0], actions)
     assert loaded.value_input == value_input and loaded.n_actors == 2
     loaded_params = loaded.get_parameters()
-    assert set(loaded_params) == set(params) == {
-        "policy",
-        "policy.critic.optimizer",
-        "policy.actors.0.optimizer",
-        "policy.actors.1.optimizer",
-    }
+    assert (
+        set(loaded_params)
+        == set(params)
+        == {
+            "policy",
+            "policy.critic.optimizer",
+            "policy.actors.0.optimizer",
+            "policy.actors.1.optimizer",
+        }
+    )
     for key, value in params["policy"].items():
         th.testing.assert_close(loaded_params["policy"][key], value)
     assert loaded_params["policy.critic.optimizer"]["state"].keys() == params["policy.critic.optimizer"]["state"].keys()

@@ -7,7 +7,9 @@ import pytest
 
 from sb3_pcvf import PCAC, ComparingPCAC, ComparingStartStatePCAC, StartStatePCAC, StateActionPCAC
 
-TINY = dict(policy_kwargs=dict(net_arch=dict(pi=[4], vf=[8])), embedding_kwargs=dict(n_probes=2), critic_steps=1, actor_steps=1)
+TINY = dict(
+    policy_kwargs=dict(net_arch=dict(pi=[4], vf=[8])), embedding_kwargs=dict(n_probes=2), critic_steps=1, actor_steps=1
+)
 # preset, general class, fixed value_input, the defaults it changes
 PRESETS = [
     (StartStatePCAC, PCAC, "start_state", {"buffer_size": 1000}),
@@ -31,7 +33,9 @@ def test_presets_take_every_option_of_their_class(preset, general, fixed, change
 def test_a_preset_is_its_general_class_with_the_option_fixed(tmp_path, preset, general, fixed, changed):
     model = preset("MlpPolicy", "Pendulum-v1", **TINY, seed=0).learn(200)
     assert model.value_input == fixed and model.buffer_size == changed.get("buffer_size", 200_000)
-    reference = general("MlpPolicy", "Pendulum-v1", value_input=fixed, buffer_size=model.buffer_size, **TINY, seed=0).learn(200)
+    reference = general("MlpPolicy", "Pendulum-v1", value_input=fixed, buffer_size=model.buffer_size, **TINY, seed=0).learn(
+        200
+    )
     np.testing.assert_array_equal(model.actor.params.detach().numpy(), reference.actor.params.detach().numpy())
     model.save(tmp_path / "preset")
     assert general.load(tmp_path / "preset").value_input == fixed

@@ -19,7 +19,9 @@ def test_quickstart_trains_and_prints_evaluation(tmp_path):
 
 
 def test_quickstart_rejects_bad_budget(tmp_path):
-    result = subprocess.run([sys.executable, "-m", "sb3_pcvf", "--timesteps", "0"], capture_output=True, text=True, cwd=tmp_path)
+    result = subprocess.run(
+        [sys.executable, "-m", "sb3_pcvf", "--timesteps", "0"], capture_output=True, text=True, cwd=tmp_path
+    )
     assert result.returncode != 0 and "--timesteps must be > 0" in result.stderr
 
 
@@ -45,9 +47,23 @@ def test_quickstart_settings_are_the_zoo_entries():
         path = files("sb3_pcvf.hyperparams") / f"{key}.yml"
         entry = yaml.safe_load(path.read_text())["Pendulum-v1"]
         model = make_model("Pendulum-v1", 0, 0)
-        for name in ("noise_std", "epsilon", "random_policy_prob", "buffer_size", "batch_size", "critic_steps", "actor_steps", "gamma"):
+        for name in (
+            "noise_std",
+            "epsilon",
+            "random_policy_prob",
+            "buffer_size",
+            "batch_size",
+            "critic_steps",
+            "actor_steps",
+            "gamma",
+        ):
             assert getattr(model, name) == entry[name], (key, name)
         assert model.learning_rate == entry["learning_rate"] and model.critic_learning_rate == entry["critic_learning_rate"]
-        assert model.embedding == entry["embedding"] and model.critic.embedding.probes.shape[0] == entry["embedding_kwargs"]["n_probes"]
+        assert (
+            model.embedding == entry["embedding"]
+            and model.critic.embedding.probes.shape[0] == entry["embedding_kwargs"]["n_probes"]
+        )
         assert model.value_input == entry.get("value_input", "start_state" if key == "cmp_ss_pcac" else "state")
-        assert model.policy_kwargs.get("net_arch", dict(pi=[64], vf=[512, 512, 512])) == eval(entry["policy_kwargs"])["net_arch"]
+        assert (
+            model.policy_kwargs.get("net_arch", dict(pi=[64], vf=[512, 512, 512])) == eval(entry["policy_kwargs"])["net_arch"]
+        )

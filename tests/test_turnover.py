@@ -42,7 +42,10 @@ def test_turnover_penalty_lands_on_the_turning_step_only():
         assert penalised_reward == plain_reward
     for env in (plain, penalised):
         pitch_torso(env, 2.5)
-    (*_, plain_reward, plain_end, _, _), (*_, penalised_reward, penalised_end, _, _) = plain.step(action), penalised.step(action)
+    (*_, plain_reward, plain_end, _, _), (*_, penalised_reward, penalised_end, _, _) = (
+        plain.step(action),
+        penalised.step(action),
+    )
     assert plain_end and penalised_end and penalised_reward == pytest.approx(plain_reward - 3000.0)
 
 

@@ -122,9 +122,24 @@ def test_pcac_train_enjoy_and_plot(tmp_path, monkeypatch, capsys):
 
     # plot_from_file aggregates several runs: a second seed, as a copy of the first
     shutil.copytree(run_dir, run_dir.with_name("Pendulum-v1_2"))
-    run_script(all_plots, "-a", "pcac", "-e", "Pendulum-v1", "-f", "logs/", "--no-display", "-o", "results", cwd=tmp_path, monkeypatch=monkeypatch)
+    run_script(
+        all_plots,
+        "-a",
+        "pcac",
+        "-e",
+        "Pendulum-v1",
+        "-f",
+        "logs/",
+        "--no-display",
+        "-o",
+        "results",
+        cwd=tmp_path,
+        monkeypatch=monkeypatch,
+    )
     assert "|Pendulum-v1 |" in capsys.readouterr().out
-    run_script(plot_from_file, "-i", "results.pkl", "-o", "curves.png", "--format", "png", cwd=tmp_path, monkeypatch=monkeypatch)
+    run_script(
+        plot_from_file, "-i", "results.pkl", "-o", "curves.png", "--format", "png", cwd=tmp_path, monkeypatch=monkeypatch
+    )
     assert (tmp_path / "curves.png").is_file()
 
 
@@ -153,7 +168,20 @@ def test_zoo_baseline_gets_tuned_halfcheetah_v5_hyperparameters(tmp_path, monkey
     run_dir = run_folder(tmp_path / "logs", "td3", "HalfCheetah-v5")
     config = dict(yaml.load((run_dir / "HalfCheetah-v5" / "config.yml").read_text(), Loader=yaml.UnsafeLoader))
     assert config["policy_kwargs"] == "dict(net_arch=[400, 300])" and config["noise_type"] == "normal"
-    run_script(enjoy, "--algo", "td3", "--env", "HalfCheetah-v5", "-f", "logs/", "--no-render", "-n", "20", cwd=tmp_path, monkeypatch=monkeypatch)
+    run_script(
+        enjoy,
+        "--algo",
+        "td3",
+        "--env",
+        "HalfCheetah-v5",
+        "-f",
+        "logs/",
+        "--no-render",
+        "-n",
+        "20",
+        cwd=tmp_path,
+        monkeypatch=monkeypatch,
+    )
     assert "Loading logs/td3/HalfCheetah-v5_1/HalfCheetah-v5.zip" in capsys.readouterr().out
 
 
@@ -167,7 +195,9 @@ def test_two_workers_share_one_sqlite_study(tmp_path):
     ]
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     workers = [
-        subprocess.Popen([*command, "--seed", str(seed)], cwd=tmp_path, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        subprocess.Popen(
+            [*command, "--seed", str(seed)], cwd=tmp_path, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True
+        )
         for seed in (1, 2)
     ]
     outputs = [worker.communicate(timeout=300)[0] for worker in workers]
@@ -178,7 +208,9 @@ def test_two_workers_share_one_sqlite_study(tmp_path):
     assert len(trials) == 2, [trial.state for trial in study.trials] + [output[-3000:] for output in outputs]
     for trial in trials:
         assert {"noise_std", "epsilon", "random_policy_prob", "critic_learning_rate", "learning_rate"} <= set(trial.params)
-        assert {"n_probes", "critic_width", "critic_depth", "batch_size_pow", "critic_steps", "actor_steps"} <= set(trial.params)
+        assert {"n_probes", "critic_width", "critic_depth", "batch_size_pow", "critic_steps", "actor_steps"} <= set(
+            trial.params
+        )
     assert list((tmp_path / "logs" / "pcac").glob("report_Pendulum-v1_*.csv"))
 
     # --trial-id builds the model of a trial: the critic it sampled, the yml's actor
@@ -194,8 +226,17 @@ def test_two_workers_share_one_sqlite_study(tmp_path):
 def test_optimize_runs_a_trial_for_every_key(tmp_path, monkeypatch, algo):
     monkeypatch.chdir(tmp_path)
     manager = make_manager(
-        algo, "Pendulum-v1", tmp_path, n_timesteps=200, n_evaluations=1, n_eval_episodes=1,
-        optimize_hyperparameters=True, n_trials=1, sampler="random", pruner="none", no_optim_plots=True,
+        algo,
+        "Pendulum-v1",
+        tmp_path,
+        n_timesteps=200,
+        n_evaluations=1,
+        n_eval_episodes=1,
+        optimize_hyperparameters=True,
+        n_trials=1,
+        sampler="random",
+        pruner="none",
+        no_optim_plots=True,
     )
     assert manager.setup_experiment() is None
     manager.hyperparameters_optimization()
@@ -228,15 +269,33 @@ def test_every_yml_entry_builds_a_model(tmp_path, monkeypatch, algo, env_id, con
 def test_linear_schedules_of_both_learning_rates(tmp_path, monkeypatch):
     # What `-params learning_rate:"'lin_1e-4'" critic_learning_rate:"'lin_1e-3'"` passes to the manager
     monkeypatch.chdir(tmp_path)
-    manager = make_manager("cmp_ss_pcac", "Pendulum-v1", tmp_path, hyperparams={"learning_rate": "lin_1e-4", "critic_learning_rate": "lin_1e-3"})
+    manager = make_manager(
+        "cmp_ss_pcac", "Pendulum-v1", tmp_path, hyperparams={"learning_rate": "lin_1e-4", "critic_learning_rate": "lin_1e-3"}
+    )
     model, _ = manager.setup_experiment()
     assert [model.lr_schedule(progress) for progress in (1.0, 0.5, 0.0)] == pytest.approx([1e-4, 5e-5, 0.0])
     assert [model.critic_lr_schedule(progress) for progress in (1.0, 0.5, 0.0)] == pytest.approx([1e-3, 5e-4, 0.0])
 
 
 def test_keys_fix_value_input(tmp_path):
-    assert set(ALGOS) >= {"pcac", "ss_pcac", "sa_pcac", "nstep_pcac", "cmp_pcac", "cmp_ss_pcac", "pssvf", "psvf", "pavf", "td3"}
-    for key, value_input in [("pcac", "state"), ("ss_pcac", "start_state"), ("sa_pcac", "state_action"), ("cmp_ss_pcac", "start_state")]:
+    assert set(ALGOS) >= {
+        "pcac",
+        "ss_pcac",
+        "sa_pcac",
+        "nstep_pcac",
+        "cmp_pcac",
+        "cmp_ss_pcac",
+        "pssvf",
+        "psvf",
+        "pavf",
+        "td3",
+    }
+    for key, value_input in [
+        ("pcac", "state"),
+        ("ss_pcac", "start_state"),
+        ("sa_pcac", "state_action"),
+        ("cmp_ss_pcac", "start_state"),
+    ]:
         model = ALGOS[key]("MlpPolicy", "Pendulum-v1", policy_kwargs=dict(net_arch=dict(pi=[4], vf=[4])))
         assert model.value_input == value_input
         model.save(tmp_path / key)
@@ -246,7 +305,9 @@ def test_keys_fix_value_input(tmp_path):
 
 
 def test_enjoy_loads_without_allocating_the_replay_buffer(tmp_path):
-    model = ALGOS["pcac"]("MlpPolicy", "Pendulum-v1", policy_kwargs=dict(net_arch=dict(pi=[4], vf=[4])), embedding_kwargs=dict(n_probes=2))
+    model = ALGOS["pcac"](
+        "MlpPolicy", "Pendulum-v1", policy_kwargs=dict(net_arch=dict(pi=[4], vf=[4])), embedding_kwargs=dict(n_probes=2)
+    )
     model.learn(400)
     assert model.replay_buffer.nbytes > 0
     model.save(tmp_path / "model")
@@ -265,7 +326,9 @@ def test_evaluation_env_runs_the_registered_length(tmp_path):
     assert eval_env.envs[0].spec.max_episode_steps == 200
     assert manager.create_envs(1, no_log=True).envs[0].spec.max_episode_steps == 50
     # --eval-env-kwargs wins
-    manager = make_manager("pcac", "Pendulum-v1", tmp_path, env_kwargs={"max_episode_steps": 50}, eval_env_kwargs={"max_episode_steps": 70})
+    manager = make_manager(
+        "pcac", "Pendulum-v1", tmp_path, env_kwargs={"max_episode_steps": 50}, eval_env_kwargs={"max_episode_steps": 70}
+    )
     manager.setup_experiment()
     assert manager.eval_env_kwargs == {"max_episode_steps": 70}
 
@@ -289,20 +352,29 @@ def test_default_optuna_storage(tmp_path):
     manager = make_manager("pcac", "Pendulum-v1", tmp_path, optimize_hyperparameters=True)
     assert manager.storage == str(tmp_path / "pcac" / "Pendulum-v1_study.log")
     assert manager.study_name == "pcac_Pendulum-v1"
-    manager = make_manager("pcac", "Pendulum-v1", tmp_path, optimize_hyperparameters=True, storage="sqlite:///x.db", study_name="s")
+    manager = make_manager(
+        "pcac", "Pendulum-v1", tmp_path, optimize_hyperparameters=True, storage="sqlite:///x.db", study_name="s"
+    )
     assert (manager.storage, manager.study_name) == ("sqlite:///x.db", "s")
     assert make_manager("pcac", "Pendulum-v1", tmp_path).storage is None
 
 
 @pytest.mark.parametrize(
     "algo, embedding, size_option, extra",
-    [("pcac", "fingerprint", "n_probes", set()), ("pcac", "neuron", "embedding_dim", set()),
-     ("nstep_pcac", "fingerprint", "n_probes", {"n_steps"}), ("cmp_pcac", "fingerprint", "n_probes", {"margin"}),
-     ("pssvf", "flat", None, set())],
+    [
+        ("pcac", "fingerprint", "n_probes", set()),
+        ("pcac", "neuron", "embedding_dim", set()),
+        ("nstep_pcac", "fingerprint", "n_probes", {"n_steps"}),
+        ("cmp_pcac", "fingerprint", "n_probes", {"margin"}),
+        ("pssvf", "flat", None, set()),
+    ],
 )
 def test_samplers_keep_the_actor_and_search_the_thesis_parameters(algo, embedding, size_option, extra):
-    base = {"embedding": embedding, "embedding_kwargs": {"probe_init": "uniform"} if size_option == "n_probes" else {},
-            "policy_kwargs": {"net_arch": {"pi": [128, 128], "vf": [8]}, "optimizer_kwargs": {"eps": 1e-5}}}
+    base = {
+        "embedding": embedding,
+        "embedding_kwargs": {"probe_init": "uniform"} if size_option == "n_probes" else {},
+        "policy_kwargs": {"net_arch": {"pi": [128, 128], "vf": [8]}, "optimizer_kwargs": {"eps": 1e-5}},
+    }
     study = optuna.create_study(sampler=optuna.samplers.RandomSampler(seed=0))
     trial = study.ask()
     with base_hyperparams(base):
@@ -310,7 +382,15 @@ def test_samplers_keep_the_actor_and_search_the_thesis_parameters(algo, embeddin
     critic = [trial.params["critic_width"]] * trial.params["critic_depth"]
     assert sampled["policy_kwargs"] == {"net_arch": {"pi": [128, 128], "vf": critic}, "optimizer_kwargs": {"eps": 1e-5}}
     assert sampled["batch_size"] == 2 ** trial.params["batch_size_pow"]
-    tuned = {"noise_std", "epsilon", "random_policy_prob", "critic_learning_rate", "learning_rate", "critic_steps", "actor_steps"}
+    tuned = {
+        "noise_std",
+        "epsilon",
+        "random_policy_prob",
+        "critic_learning_rate",
+        "learning_rate",
+        "critic_steps",
+        "actor_steps",
+    }
     assert tuned | extra <= set(sampled) and not {"n_steps", "margin"} - extra & set(sampled)
     if size_option is None:
         assert "embedding_kwargs" not in sampled
@@ -350,7 +430,9 @@ def test_the_yml_files_live_in_the_top_level_hyperparams_only():
     others = [ROOT / name for name in listed.stdout.splitlines() if not name.startswith("hyperparams/")]
     names = {path.name for path in ours}
     assert [path for path in others if path.name in names] == []
-    assert [path for path in others if path.is_file() and path.suffix in (".yml", ".yaml") and path.read_bytes() in contents] == []
+    assert [
+        path for path in others if path.is_file() and path.suffix in (".yml", ".yaml") and path.read_bytes() in contents
+    ] == []
 
 
 def test_every_yml_file_ships_in_the_package():

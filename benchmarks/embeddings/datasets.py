@@ -80,7 +80,14 @@ class _SaveAndReinit(BaseCallback):
     """
 
     def __init__(
-        self, policy: FunctionalPolicy, env_id: str, save_freq: int, reinit_freq: int, n_rollouts: int, max_steps: int, seed: int
+        self,
+        policy: FunctionalPolicy,
+        env_id: str,
+        save_freq: int,
+        reinit_freq: int,
+        n_rollouts: int,
+        max_steps: int,
+        seed: int,
     ) -> None:
         super().__init__()
         self.functional_policy = policy
@@ -97,7 +104,7 @@ class _SaveAndReinit(BaseCallback):
         step = self.num_timesteps
         if step % self.save_freq == 0:
             params = parameters_to_vector(self.model.actor.mu.parameters()).detach().numpy().copy()
-            for episode in range(self.n_rollouts):
+            for _ in range(self.n_rollouts):
                 obs, actions, _ = rollout(
                     self.env, self.functional_policy, params, seed=self.seed + len(self.obs), max_steps=self.max_steps
                 )

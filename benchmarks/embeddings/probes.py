@@ -197,7 +197,9 @@ def probe_row(
     )
 
 
-def plot(output_dir: Path, timesteps: int, seed: int = 0, configs: Optional[list[str]] = None, name: Optional[str] = None) -> None:
+def plot(
+    output_dir: Path, timesteps: int, seed: int = 0, configs: Optional[list[str]] = None, name: Optional[str] = None
+) -> None:
     """
     Probe states before (gray) and after (coloured by angular velocity) training, in the (cos, sin)
     plane with the unit circle, one panel per config with a saved run.
@@ -230,12 +232,14 @@ def plot(output_dir: Path, timesteps: int, seed: int = 0, configs: Optional[list
         ax.scatter(before[:, 0], before[:, 1], color="gray", alpha=0.4, s=12, label="before")
         points = ax.scatter(after[:, 0], after[:, 1], c=np.clip(after[:, 2], -MAX_SPEED, MAX_SPEED), cmap="coolwarm",
                             vmin=-MAX_SPEED, vmax=MAX_SPEED, s=16, label="after")  # fmt: skip
-        ax.set_title(f"{config}, seed {seed}, {timesteps // 1000}k steps\n{near_circle(after).mean():.0%} within 0.1 of the circle after")
+        ax.set_title(
+            f"{config}, seed {seed}, {timesteps // 1000}k steps\n{near_circle(after).mean():.0%} within 0.1 of the circle after"
+        )
         ax.set_xlabel("cos(theta)")
         ax.set_ylabel("sin(theta)")
         ax.set_aspect("equal")
         ax.grid(alpha=0.3)
-    for ax in axes.flat[len(runs):]:
+    for ax in axes.flat[len(runs) :]:
         ax.axis("off")
     axes[0][0].legend(loc="lower left", fontsize=8)
     fig.colorbar(points, ax=axes.ravel().tolist(), label="angular velocity after training (clipped to [-8, 8])", shrink=0.6)

@@ -196,7 +196,11 @@ def plot(output_dir: Path) -> None:
         for index, embedding in enumerate(EMBEDDINGS):
             color = f"C{index}"
             for split, style in (("train", "-"), ("val", "--")):
-                rows = [row for row in curves if row["dataset"] == dataset and row["embedding"] == embedding and row["split"] == split]
+                rows = [
+                    row
+                    for row in curves
+                    if row["dataset"] == dataset and row["embedding"] == embedding and row["split"] == split
+                ]
                 runs = sorted({row["run"] for row in rows})
                 if not runs:
                     continue
@@ -206,7 +210,11 @@ def plot(output_dir: Path) -> None:
                 left.plot(steps, mean, style, color=color, label=f"{embedding} {split}")
                 left.fill_between(steps, np.maximum(mean - std, 1e-6), mean + std, color=color, alpha=0.15)
             for offset, split in enumerate(("train", "val")):
-                rows = [row for row in finals if row["dataset"] == dataset and row["embedding"] == embedding and row["split"] == split]
+                rows = [
+                    row
+                    for row in finals
+                    if row["dataset"] == dataset and row["embedding"] == embedding and row["split"] == split
+                ]
                 for row in rows:
                     x = index * 2 + offset
                     true_loss, mean_loss = float(row["final_loss"]), float(row["mean_embedding_loss"])

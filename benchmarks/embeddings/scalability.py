@@ -33,7 +33,17 @@ SWEEPS = {
 }
 EMBEDDINGS = ("flat", "linear", "fingerprint", "random_probes", "neuron")
 SIZE_OPTION = {"linear": "embedding_dim", "fingerprint": "n_probes", "random_probes": "n_probes", "neuron": "embedding_dim"}
-COLUMNS = ["embedding", "varied", "size", "hidden_layers", "neurons", "policy_params", "embedding_size", "learnable_params", "closed_form"]
+COLUMNS = [
+    "embedding",
+    "varied",
+    "size",
+    "hidden_layers",
+    "neurons",
+    "policy_params",
+    "embedding_size",
+    "learnable_params",
+    "closed_form",
+]
 
 
 def policy_params(obs_dim: int, action_dim: int, hidden_layers: int, neurons: int) -> int:
@@ -76,7 +86,9 @@ def closed_form(embedding: str, size: int, obs_dim: int, action_dim: int, hidden
     return 0
 
 
-def module_count(embedding: str, size: int, obs_dim: int, action_dim: int, hidden_layers: int, neurons: int) -> tuple[int, int]:
+def module_count(
+    embedding: str, size: int, obs_dim: int, action_dim: int, hidden_layers: int, neurons: int
+) -> tuple[int, int]:
     """
     :param embedding: Embedding name
     :param size: Its size hyperparameter (ignored by ``flat``)
@@ -128,7 +140,11 @@ def plot(rows: list[dict[str, int | str]], path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    labels = {"size": "embedding dimensions (in states)", "hidden_layers": "hidden layers", "neurons": "neurons per hidden layer"}
+    labels = {
+        "size": "embedding dimensions (in states)",
+        "hidden_layers": "hidden layers",
+        "neurons": "neurons per hidden layer",
+    }
     fig, axes = plt.subplots(1, 3, figsize=(14, 4))
     for ax, varied in zip(axes, SWEEPS):
         for embedding in ("linear", "neuron", "fingerprint"):

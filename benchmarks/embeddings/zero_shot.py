@@ -66,7 +66,9 @@ def critic_value(model: Any, params: th.Tensor) -> th.Tensor:
     return model.critic(model.critic.embedding(params))
 
 
-def ascend(model: Any, init_seed: int, checkpoints: tuple[int, ...], learning_rate: float) -> list[tuple[int, np.ndarray, float]]:
+def ascend(
+    model: Any, init_seed: int, checkpoints: tuple[int, ...], learning_rate: float
+) -> list[tuple[int, np.ndarray, float]]:
     """
     Gradient ascent of a fresh policy on the frozen critic, with Adam.
 
@@ -91,7 +93,9 @@ def ascend(model: Any, init_seed: int, checkpoints: tuple[int, ...], learning_ra
     return snapshots
 
 
-def study(seed: int, timesteps: int, n_inits: int, top_k: int, eval_episodes: int, learning_rate: float, cache_dir: Path) -> list[dict[str, Any]]:
+def study(
+    seed: int, timesteps: int, n_inits: int, top_k: int, eval_episodes: int, learning_rate: float, cache_dir: Path
+) -> list[dict[str, Any]]:
     """
     :param seed: Seed of the critic's training run
     :param timesteps: Its env steps

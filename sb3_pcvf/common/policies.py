@@ -95,9 +95,7 @@ class PCVFPolicy(BasePolicy):
         self.n_actors = n_actors
         self.normalize_obs = normalize_obs
         self.critic_learning_rate = critic_learning_rate
-        self.functional_policy = FunctionalPolicy(
-            int(observation_space.shape[0]), int(action_space.shape[0]), net_arch["pi"]
-        )
+        self.functional_policy = FunctionalPolicy(int(observation_space.shape[0]), int(action_space.shape[0]), net_arch["pi"])
         self._build(lr_schedule)
 
     def _build(self, lr_schedule: Schedule) -> None:

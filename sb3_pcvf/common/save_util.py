@@ -68,9 +68,7 @@ def check_saved_class(
         with zipfile.ZipFile(file_path) as archive:
             data = json_to_data(archive.read("data").decode())
     except (zipfile.BadZipFile, KeyError, EOFError, ValueError) as error:
-        raise ValueError(
-            f"{path} is not a complete model zip saved by save() (truncated or damaged?): {error}"
-        ) from error
+        raise ValueError(f"{path} is not a complete model zip saved by save() (truncated or damaged?): {error}") from error
     saved = data.get("_algorithm_name")
     if saved is None and "policy_class" in data:
         # Saved before the algorithm name was stored: the policy class must at least fit

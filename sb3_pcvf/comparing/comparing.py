@@ -12,7 +12,6 @@ from sb3_pcvf.common.exploration import NoiseStd
 from sb3_pcvf.comparing.policies import ComparingPolicy, PairCritic
 from sb3_pcvf.pcac import PCAC
 
-
 COMPARING_VALUE_INPUTS = ("state", "start_state")
 ACTOR_LOSSES = ("logit", "bce")
 
