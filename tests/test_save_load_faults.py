@@ -40,6 +40,10 @@ def test_the_general_class_loads_its_presets(tmp_path):
     loaded = PCAC.load(tmp_path / "pssvf")
     assert loaded.value_input == "start_state"
     np.testing.assert_array_equal(loaded.predict(obs)[0], model.predict(obs)[0])
+    # Saved again, it is a PCAC model
+    loaded.save(tmp_path / "pcac")
+    with pytest.raises(ValueError, match="saved by PCAC, not by PSSVF"):
+        PSSVF.load(tmp_path / "pcac")
 
 
 def test_loading_an_sb3_zip_is_a_clear_error(tmp_path):

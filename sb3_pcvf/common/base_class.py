@@ -511,9 +511,12 @@ class BasePCVF(BaseAlgorithm):
                 # A model saved before the option existed trained without it
                 kwargs.setdefault(name, value)
         try:
-            return super().load(path, env, device, custom_objects, print_system_info, force_reset, **kwargs)
+            model = super().load(path, env, device, custom_objects, print_system_info, force_reset, **kwargs)
         except (zipfile.BadZipFile, EOFError, pickle.UnpicklingError, RuntimeError) as error:
             raise ValueError(f"Cannot load {path} as {cls.__name__}: the file is damaged or incomplete ({error})") from error
+        # A preset's model loaded by its general class is saved again as one of that class
+        model._algorithm_name = cls.__name__
+        return model
 
     def save_replay_buffer(self, path: Union[str, pathlib.Path, io.BufferedIOBase]) -> None:
         """
