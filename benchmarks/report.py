@@ -271,7 +271,7 @@ def table(results: Path, summary: pd.DataFrame, env: str, algos: list[str], acto
             budget_text = steps_text(budget) + (" (**shorter run**)" if rows.env_steps.min() < budget else "")
         iqm, low, high = iqm_interval(scores)
         spread, iqm_text = (
-            (f" +/- {scores.std():.1f}", f"{iqm:.1f} [{low:.1f}, {high:.1f}]")
+            (f" +/- {scores.std(ddof=1):.1f}", f"{iqm:.1f} [{low:.1f}, {high:.1f}]")
             if len(scores) > 1
             else (" (1 seed)", f"{iqm:.1f}")
         )
@@ -287,12 +287,12 @@ def table(results: Path, summary: pd.DataFrame, env: str, algos: list[str], acto
         ]
         late = np.array([last_quarter_mean(curve) for curve in curves])
         cells.append(
-            f"{late.mean():.1f} +/- {late.std():.1f}" if len(late) > 1 else (f"{late.mean():.1f}" if len(late) else "-")
+            f"{late.mean():.1f} +/- {late.std(ddof=1):.1f}" if len(late) > 1 else (f"{late.mean():.1f}" if len(late) else "-")
         )
         if actors:
             over_actors = np.array([curve.actors_mean.iloc[-1] for curve in curves])
             cells.append(
-                f"{over_actors.mean():.1f} +/- {over_actors.std():.1f}"
+                f"{over_actors.mean():.1f} +/- {over_actors.std(ddof=1):.1f}"
                 if len(over_actors) > 1
                 else f"{over_actors.mean():.1f}"
             )
@@ -339,7 +339,7 @@ def mean_curve(curves: list[pd.DataFrame], x: str, column: str) -> tuple[np.ndar
     length = min(len(curve) for curve in curves)
     xs = np.stack([curve[x].to_numpy(dtype=float)[:length] for curve in curves])
     ys = np.stack([curve[column].to_numpy(dtype=float)[:length] for curve in curves])
-    return xs.mean(axis=0), ys.mean(axis=0), ys.std(axis=0)
+    return xs.mean(axis=0), ys.mean(axis=0), ys.std(axis=0, ddof=1 if len(ys) > 1 else 0)
 
 
 def plot(results: Path, summary: pd.DataFrame, env: str, algos: list[str], x: str, path: Path, title: str) -> None:
@@ -483,7 +483,7 @@ def critic_diagnostics(path: Path) -> str:
 
 def mean_std_text(values: pd.Series) -> str:
     """:return: ``mean +/- std`` over the values (population std), or ``mean (1 seed)`` for one value"""
-    return f"{values.mean():.1f} +/- {values.std(ddof=0):.1f}" if len(values) > 1 else f"{values.mean():.1f} (1 seed)"
+    return f"{values.mean():.1f} +/- {values.std(ddof=1):.1f}" if len(values) > 1 else f"{values.mean():.1f} (1 seed)"
 
 
 def final_policies(path: Path, summary: pd.DataFrame) -> str:
@@ -611,7 +611,7 @@ def report(results: Path, output: Path, embeddings: Path) -> str:
         "for a core). A run whose env steps fall short of the issue's budget is marked **shorter run**. "
         "Published figures are quoted with their sources; the thesis used "
         "Pendulum-v0 and HalfCheetah-v2, the zoo HalfCheetah-v3; the zoo's +/- is the spread over the evaluation "
-        "episodes of one trained agent, ours the spread over seeds of each seed's mean.",
+        "episodes of one trained agent, ours the sample standard deviation (ddof=1) over seeds of each seed's mean.",
     ]
     envs = sorted(set(summary.env), key=lambda env: (env != PENDULUM, env))
     for env in envs:

@@ -408,7 +408,7 @@ def test_report_from_fake_csvs(tmp_path):
 
     assert output.read_text() == text
     assert "## Pendulum-v1" in text and "## HalfCheetah-v5" in text and "## Ablation `ablation-actors`" in text
-    assert "-170.0 +/- 14.1" in text  # td3: mean and std over the 5 seeds
+    assert "-170.0 +/- 15.8" in text  # td3: mean and sample std (ddof=1) over the 5 seeds
     assert "| 200k | 1M (**shorter run**) |" in text  # pcac ran 200k of its 1M
     assert "20k |" in text and "(**shorter run**)" not in text.split("`td3`")[1].split("\n")[0]
     assert "--suite pendulum-pcvf --algos pcac --seeds 0 1 2 3 4 --timesteps 200000" in text
