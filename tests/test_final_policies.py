@@ -146,7 +146,8 @@ def test_report_table_sets_the_runs_own_final_evaluation_beside_the_re_evaluatio
     line = next(line for line in text.splitlines() if line.startswith("| Pendulum-v1 | `pcac`"))
     assert (
         line
-        == "| Pendulum-v1 | `pcac` | 0,1 | 100 | -200.0 +/- 50.0 | **-230.0 +/- 70.0** | -160.0, -300.0 | -450.0 | 2026-12-16 |"
+        # Sample standard deviations (ddof=1) over the two seeds
+        == "| Pendulum-v1 | `pcac` | 0,1 | 100 | -200.0 +/- 70.7 | **-230.0 +/- 99.0** | -160.0, -300.0 | -450.0 | 2026-12-16 |"
     )
     # One seed: no spread to show
     pd.read_csv(path).assign(algo="td3").head(1).to_csv(path, index=False)
