@@ -301,9 +301,9 @@ TABLE5_EMBEDDINGS = {
 # fresh networks and frozen inside the algorithm (so every stored policy keeps its meaning), standardised Monte
 # Carlo targets (-1062 at 1M on seed 0: no better than Table 1); the same with a tenfold actor learning rate,
 # against an actor too slow for a 1M budget (-132 at 150k on seed 0, then swings back to -988 and recovers); and
-# that rate decayed linearly to 0 over the budget, against the late swings (-207 at 1M on seed 0, -282 without the
-# decay); and the critic's rate decayed too, since a critic that keeps moving at full rate re-ranks the stored
-# policies and drags the actor with it
+# that rate decayed linearly to 0 over the budget, against the late swings (-208 +/- 43 at 1M on seeds 0-4, last
+# quarter -202 +/- 19; -282 on seed 0 without the decay); and the critic's rate decayed too, since a critic that
+# keeps moving at full rate re-ranks the stored policies and drags the actor with it (-244 on seed 0: no better)
 INTERNAL_NORMALIZATION = {"normalize_obs": "True", "warmup_episodes": "10", "normalize_targets": "True"}
 DEFAULT_CANDIDATES = {
     "norm_warmup": (INTERNAL_NORMALIZATION, 1),
