@@ -1,5 +1,5 @@
 """
-What State PCAC's critic knows about the policies around its actor, on Pendulum-v1 (issue 5, item 5).
+What State PCAC's critic knows about the policies around its actor, on Pendulum-v1.
 
 Each (variant, seed) trains State PCAC (thesis Table 1 with one of ``VARIANTS``' changes) for
 ``--timesteps`` env steps, then freezes it and measures, on ``--start-states`` fixed start states:

@@ -150,8 +150,8 @@ ABLATION_PUBLISHED = {
     "parameter vector (`flat`), the neuron embedding (`neuron`, 512 dimensions) and fingerprinting (`fingerprint`, 512 "
     "learned probes), each at the hyperparameters the thesis optimised for it (Table 5; fingerprint: Table 1 with a 2M "
     "buffer). The thesis: flat and neuron learn consistently (about -250 at 10M), fingerprinting is volatile (about "
-    "-550). Here at 2M steps, the budget of the issue's State PCAC target. A variant without a row below was not run.",
-    "ablation-probes": "The probe questions of the embedding study (issue 6; thesis 4.5 and 6): Comparing Start State "
+    "-550). Here at 2M steps, the budget of the State PCAC target. A variant without a row below was not run.",
+    "ablation-probes": "The probe questions of the embedding study (thesis 4.5 and 6): Comparing Start State "
     "PCAC with 256 learned probe states (`cmp_ss_pcac`, Table 6) against 10 learned probes (`probes10`; thesis 4.5 "
     "reports that 10 probes suffice to solve Pendulum with State PCAC) and 256 probes drawn once from a standard "
     "normal and frozen (`random_probes`, the thesis's closing suggestion); and State PCAC, with observations and targets "
@@ -246,7 +246,7 @@ def table(results: Path, summary: pd.DataFrame, env: str, algos: list[str], acto
         "algo",
         "seeds",
         "env steps",
-        "issue budget",
+        "suite budget",
         "evaluations",
         "final eval, mean +/- std over seeds",
         "IQM [95% CI]",
@@ -608,7 +608,7 @@ def report(results: Path, output: Path, embeddings: Path) -> str:
         "evaluation of each seed; *last quarter*: each seed's mean over its evaluations in the last quarter of "
         "its env steps (end included: 6 of the 21 evaluations of a default run), steadier where returns swing between evaluations; *train wall s* / *train CPU s*: the training process's own time with the "
         "evaluations left out, on 2 CPU cores shared with other jobs (CPU below wall means the process waited "
-        "for a core). A run whose env steps fall short of the issue's budget is marked **shorter run**. "
+        "for a core). A run whose env steps fall short of the suite's budget is marked **shorter run**. "
         "Published figures are quoted with their sources; the thesis used "
         "Pendulum-v0 and HalfCheetah-v2, the zoo HalfCheetah-v3; the zoo's +/- is the spread over the evaluation "
         "episodes of one trained agent, ours the sample standard deviation (ddof=1) over seeds of each seed's mean.",

@@ -437,8 +437,8 @@ def main() -> None:
     parser.add_argument(
         "--algos", nargs="+", default=None, help="only these labels of the suite (a key that is no label: all its entries)"
     )
-    parser.add_argument("--seeds", type=int, nargs="+", default=None, help="default: 0 .. the issue's seed count - 1")
-    parser.add_argument("--timesteps", type=int, default=None, help="budget in env steps (default: the issue's)")
+    parser.add_argument("--seeds", type=int, nargs="+", default=None, help="default: 0 .. the suite's seed count - 1")
+    parser.add_argument("--timesteps", type=int, default=None, help="budget in env steps (default: the suite's)")
     parser.add_argument("--eval-episodes", type=int, default=10, help="deterministic episodes per evaluation")
     parser.add_argument("--n-evals", type=int, default=20, help="evaluations per run (besides step 0)")
     parser.add_argument("--eval-freq", type=int, default=None, help="evaluation period in env steps (overrides --n-evals)")

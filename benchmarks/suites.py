@@ -1,5 +1,5 @@
 """
-The named run sets of the benchmark (issue 5, item 3), each entry at the budget the issue asks for.
+The named run sets of the benchmark, each entry at its budget.
 
 A :class:`Spec` is one (env, algorithm key, options) with its budget; its ``label`` names the result
 folder ``benchmarks/results/<env>/<label>/`` and the row's ``algo`` column in ``summary.csv``.
@@ -27,7 +27,7 @@ class Spec:
     """
     :param env: Environment id
     :param key: Algorithm key of the zoo front end
-    :param budget: Env steps (the issue's budget)
+    :param budget: Env steps (the suite's budget)
     :param label: Name of the run in the results (default: ``key``)
     :param params: Hyperparameters overriding the yml entry (the zoo's ``-params``), as ``name: value`` strings
     :param seeds: Number of seeds the issue asks for (seeds ``0 .. seeds - 1``)
@@ -50,7 +50,7 @@ class Spec:
         return self.label or self.key
 
 
-# Changes to State PCAC (issue 5, item 5), each compared with the thesis's settings (key "pcac"); values are
+# Changes to State PCAC, each compared with the thesis's settings (key "pcac"); values are
 # the zoo's -params expressions
 TIME_FEATURE = {"env_wrapper": "'sb3_contrib.common.wrappers.TimeFeatureWrapper'"}
 RECENCY = {"replay_sampling": "'recency'"}
@@ -77,7 +77,7 @@ COMPARING_CHANGES = {
     "bce": {"actor_loss": "'bce'"},
     "noise_range": NOISE_RANGE,
 }
-# The probe questions of the embedding study (issue 6): 10 learned probes instead of 256, and 256 probes drawn once
+# The probe questions of the embedding study: 10 learned probes instead of 256, and 256 probes drawn once
 # and frozen (thesis section 6), both on Comparing Start State PCAC, the variant that solves Pendulum here
 PROBE_CHANGES = {
     "probes10": {"embedding_kwargs": "dict(n_probes=10)"},
@@ -214,7 +214,7 @@ HALFCHEETAH_CHANGES = {
     # that the critic ranks a policy that turns over within its rollout by the steps it kept upright (worse on seed 0:
     # 1,656 at 3M, and its final policy turns over in 38 of 100 re-evaluation episodes, against 5 with `norm_obs`)
     "norm_obs-turnover_end": {**HALFCHEETAH_NORM_OBS, **END_ON_TURNOVER},
-    # ARS, the issue's zero-order baseline (4,815 after 12M in the zoo's benchmark), searches a linear policy on
+    # ARS, the zero-order baseline (4,815 after 12M in the zoo's benchmark), searches a linear policy on
     # standardised observations: the actor 17-6 (tanh of one linear layer, 108 parameters) instead of Table 6's
     # 17-128-128-6 (19,590 parameters), so that the critic ranks policies in a space 180 times smaller, and each probe
     # state's action is the tanh of a linear function of the parameters; the rest as `norm_obs` (3,810, 1,895,
@@ -268,14 +268,14 @@ def neuron_embedding(params: dict[str, str], embedding_dim: int) -> dict[str, di
 
 
 # The neuron embedding (Table 5's 512 neuron vectors) on the standardised State PCAC, with both initialisations of
-# the input neuron vectors whose probe states thesis 4.5 plots (issue 6, item 5)
+# the input neuron vectors whose probe states thesis 4.5 plots
 NORMALIZED_NEURON = neuron_embedding(NORMALIZED, 512)
 # The neuron embedding with thesis 4.5's 124-d neuron vectors on a Comparing variant that learns Pendulum here within
 # 2M steps on every seed (the 512-d State PCAC runs above had not by then, at four times the cost per step)
 COMPARING_NEURON = neuron_embedding(LINEAR_ACTOR_AND_CRITIC_LR, 124)
 
 # State PCAC with each policy embedding at the settings the thesis optimised for it (Table 5, Pendulum: thesis 4.3,
-# Figure 8, there 10 runs of 10M steps); here at the 2M steps of the issue's State PCAC target
+# Figure 8, there 10 runs of 10M steps); here at the 2M steps of the State PCAC target
 TABLE5_EMBEDDINGS = {
     "flat": {
         "embedding": "'flat'",
@@ -471,7 +471,7 @@ def issue_budget(env: str, label: str) -> Optional[int]:
     """
     :param env: Environment id
     :param label: Run label
-    :return: The issue's budget in env steps for that run, or None if no suite has it
+    :return: The suite budget in env steps for that run, or None if no suite has it
     """
     spec = find_spec(env, label)
     return None if spec is None else spec.budget
