@@ -27,6 +27,7 @@ from typing import Any
 import numpy as np
 
 from benchmarks.results_csv import append_rows, finished_keys
+from benchmarks.thesis_settings import THESIS_PCAC_OPTIONS
 
 RESULTS = Path(__file__).parent / "results" / "critic_diagnostics.csv"
 ENV_ID = "Pendulum-v1"
@@ -124,7 +125,7 @@ def run(variant: str, seed: int, timesteps: int, n_policies: int, start_states: 
     from sb3_pcvf import PCAC
 
     th.set_num_threads(1)
-    model = PCAC("MlpPolicy", make_vec_env(ENV_ID, seed=seed), seed=seed, **VARIANTS[variant])
+    model = PCAC("MlpPolicy", make_vec_env(ENV_ID, seed=seed), seed=seed, **{**THESIS_PCAC_OPTIONS, **VARIANTS[variant]})
     model.learn(timesteps)
     start_seeds = list(range(10_000, 10_000 + start_states))
     probe = FrozenCriticProbe(model, start_seeds)

@@ -39,6 +39,7 @@ import stable_baselines3
 import torch as th
 import torch.nn.functional as F
 
+from benchmarks.thesis_settings import THESIS_PCAC_OPTIONS
 from sb3_pcvf import PCAC
 from sb3_pcvf.common.policies import PCVFPolicy
 
@@ -117,7 +118,7 @@ def make_model(episodes: int, seed: int) -> PCAC:
     :param seed: Seed
     :return: State PCAC at Table 1 settings with a filled replay buffer
     """
-    model = PCAC("MlpPolicy", ENV_ID, critic_steps=0, actor_steps=0, seed=seed)
+    model = PCAC("MlpPolicy", ENV_ID, critic_steps=0, actor_steps=0, **THESIS_PCAC_OPTIONS, seed=seed)
     model.learn(episodes * EPISODE_LENGTH)
     model.critic_steps, model.actor_steps = 10, 10
     return model

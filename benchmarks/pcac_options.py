@@ -23,6 +23,7 @@ import time
 from pathlib import Path
 
 from benchmarks.results_csv import append_rows, finished_keys
+from benchmarks.thesis_settings import THESIS_PCAC_OPTIONS
 
 RESULTS = Path(__file__).parent / "results" / "pcac_options.csv"
 COLUMNS = ["variant", "seed", "env_steps", "wall_s", "eval_mean", "eval_std", "eval_episodes", "date"]
@@ -51,7 +52,7 @@ def run(variant: str, seed: int, timesteps: int, eval_episodes: int) -> dict:
     env = make_vec_env(ENV_ID, seed=seed, wrapper_class=wrapper)
     if variant == "normalize_obs":
         env = VecNormalize(env, norm_obs=True, norm_reward=False)
-    model = PCAC("MlpPolicy", env, normalize_targets=variant == "normalize_targets", seed=seed)
+    model = PCAC("MlpPolicy", env, **{**THESIS_PCAC_OPTIONS, "normalize_targets": variant == "normalize_targets"}, seed=seed)
     start = time.perf_counter()
     model.learn(timesteps)
     wall = time.perf_counter() - start

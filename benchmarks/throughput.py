@@ -30,6 +30,8 @@ from typing import Any
 
 import numpy as np
 
+from benchmarks.thesis_settings import THESIS_PCAC_OPTIONS
+
 RESULTS = Path(__file__).parent / "results" / "throughput.json"
 ENV_ID = "Pendulum-v1"
 EPISODE_LENGTH = 200
@@ -109,7 +111,7 @@ def measure_pcac(timed_steps: int, threads: int, seed: int) -> dict[str, float]:
     from sb3_pcvf import PCAC
 
     th.set_num_threads(threads)
-    model = PCAC("MlpPolicy", ENV_ID, seed=seed)
+    model = PCAC("MlpPolicy", ENV_ID, **THESIS_PCAC_OPTIONS, seed=seed)
     model.learn(10 * EPISODE_LENGTH)
     spent = {"critic": 0.0, "actor": 0.0}
 
@@ -167,7 +169,7 @@ def measure_buffer(threads: int, seed: int) -> dict[str, float]:
     from sb3_pcvf import PCAC
 
     th.set_num_threads(threads)
-    model = PCAC("MlpPolicy", ENV_ID, critic_steps=0, actor_steps=0, seed=seed)
+    model = PCAC("MlpPolicy", ENV_ID, critic_steps=0, actor_steps=0, **THESIS_PCAC_OPTIONS, seed=seed)
     model.learn(int(1.25 * model.buffer_size))
     buffer = model.replay_buffer
     row_bytes = sum(array.itemsize * int(np.prod(array.shape[1:])) for array in buffer.data.values())
@@ -228,7 +230,8 @@ def main() -> None:
         "td3_cpu_steps_per_s": median("td3", "cpu_steps_per_s"),
         "pcac_cpu_steps_per_s": median("pcac", "cpu_steps_per_s"),
         "speed_ratio_pcac_over_td3_cpu": float(np.median(paired_cpu)),
-        "speed_ratio_target": 15.0,
+        "speed_ratio_target": 45.0,
+        "pcac_cpu_steps_per_s_target": 2500.0,
         "speed_ratio_pcac_over_td3_zoo_budget": pcac["steps_per_s"] / median("td3", "zoo_budget_steps_per_s"),
         "pcac_episode_ms": {key: value for key, value in pcac.items() if key != "steps_per_s"},
         "episode_over_pieces_alone": loop_ms / alone_ms,

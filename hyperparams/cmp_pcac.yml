@@ -1,14 +1,14 @@
-# Comparing State PCAC: sb3_pcvf.ComparingPCAC (value_input="state"), thesis section 5.2, Algorithm 3.
-# Thesis appendix A.2, Table 6 ("Comp State"): "in states" = fingerprint probe states, "hidden dims"
-# = critic layers, "rb size" = buffer_size (transitions). gamma 0.99 (A.2).
-# Policies: 3-64-1 on Pendulum, 17-128-128-6 on HalfCheetah (A.2).
-# Not in the table: symmetric, margin, actor_loss (the thesis's comparison: a plain pair critic,
-# no margin, logit actor loss) and n_timesteps, the budgets of the thesis's curves
-# (Pendulum 2M, HalfCheetah 15M, Figures 14 and 17).
-# HalfCheetah trains on 300-step rollouts and is evaluated on the full 1000 steps (section 3.1).
+# Comparing State PCAC (zoo key cmp_pcac): the working defaults; the class's own
+# defaults share their normalisation, warm-up and learning rates.
+# The thesis's settings as written: thesis/cmp_pcac.yml (-conf thesis/cmp_pcac.yml), whose notes
+# say where each value comes from. Changed from them here, for every env: observations
+# standardised inside the algorithm, statistics frozen after 10 warm-up episodes of fresh networks;
+# both learning rates decayed linearly to 0 over the budget (from 1e-4 and 1e-3);
+# n_timesteps: the benchmarks' budgets (Pendulum 1M, HalfCheetah 3M).
+# How they were chosen, on dev seeds: docs/guide/defaults.rst.
 
 Pendulum-v1:
-  n_timesteps: !!float 2e6
+  n_timesteps: !!float 1e6
   policy: 'MlpPolicy'
   value_input: 'state'
   symmetric: False
@@ -20,16 +20,18 @@ Pendulum-v1:
   noise_std: 0.2
   epsilon: 0.1
   random_policy_prob: 0.1
-  critic_learning_rate: !!float 1e-3
-  learning_rate: !!float 1e-4
+  critic_learning_rate: 'lin_1e-3'
+  learning_rate: 'lin_1e-4'
   buffer_size: 200000
   batch_size: 32
   critic_steps: 10
   actor_steps: 10
   gamma: 0.99
+  normalize_obs: True
+  warmup_episodes: 10
 
 HalfCheetah-v5:
-  n_timesteps: !!float 15e6
+  n_timesteps: !!float 3e6
   policy: 'MlpPolicy'
   env_kwargs: {max_episode_steps: 300}
   value_input: 'state'
@@ -49,3 +51,5 @@ HalfCheetah-v5:
   critic_steps: 16
   actor_steps: 1
   gamma: 0.99
+  normalize_obs: True
+  warmup_episodes: 10

@@ -1,14 +1,14 @@
-# N-step PCAC: sb3_pcvf.NStepPCAC, thesis section 5.1, Algorithm 2.
-# Thesis appendix A.2, Table 6 ("N-Step"): "n-step" = n_steps, "in states" = fingerprint probe
-# states, "hidden dims" = critic layers, "rb size" = buffer_size (segments); gamma 0.98 (A.2.4).
-# Policies: 3-64-1 on Pendulum, 17-128-128-6 on HalfCheetah (A.2).
-# Not in the table: tau (0.005: a Polyak target critic updated after every critic step, the thesis
-# code's setting; the class default; 1 switches it off, as Algorithm 2 is written) and n_timesteps, the
-# budgets of the thesis's curves (Pendulum 2M, HalfCheetah 15M, Figures 13 and 17).
-# HalfCheetah trains on 300-step rollouts and is evaluated on the full 1000 steps (section 3.1).
+# N-step PCAC (zoo key nstep_pcac): the working defaults; the class's own
+# defaults share their normalisation, warm-up and learning rates.
+# The thesis's settings as written: thesis/nstep_pcac.yml (-conf thesis/nstep_pcac.yml), whose notes
+# say where each value comes from. Changed from them here, for every env: observations
+# standardised inside the algorithm, statistics frozen after 10 warm-up episodes of fresh networks;
+# the actor's learning rate decayed linearly from 1e-3 to 0 over the budget;
+# n_timesteps: the benchmarks' budgets (Pendulum 1M, HalfCheetah 3M).
+# How they were chosen, on dev seeds: docs/guide/defaults.rst.
 
 Pendulum-v1:
-  n_timesteps: !!float 2e6
+  n_timesteps: !!float 1e6
   policy: 'MlpPolicy'
   n_steps: 50
   embedding: 'fingerprint'
@@ -18,16 +18,18 @@ Pendulum-v1:
   epsilon: 0.0
   random_policy_prob: 0.0
   critic_learning_rate: !!float 1e-3
-  learning_rate: !!float 1e-4
+  learning_rate: 'lin_1e-3'
   buffer_size: 5000
   batch_size: 32
   critic_steps: 10
   actor_steps: 10
   gamma: 0.98
   tau: 0.005
+  normalize_obs: True
+  warmup_episodes: 10
 
 HalfCheetah-v5:
-  n_timesteps: !!float 15e6
+  n_timesteps: !!float 3e6
   policy: 'MlpPolicy'
   env_kwargs: {max_episode_steps: 300}
   n_steps: 100
@@ -45,3 +47,5 @@ HalfCheetah-v5:
   actor_steps: 4
   gamma: 0.98
   tau: 0.005
+  normalize_obs: True
+  warmup_episodes: 10

@@ -1,14 +1,14 @@
-# Parameter-Based Action Value Function: sb3_pcvf.PAVF (Faccio et al. 2021, thesis 2.8.1).
-# Not in the thesis's tables (it was not run there). Pendulum: the class defaults, from the thesis
-# code's PAVF experiment configuration (noise 0.4, both learning rates 1e-4, buffer 2M, 10/10 steps);
-# HalfCheetah: PSVF's Table 1 settings, whose state-action analogue it is. Flat parameter embedding;
-# gamma 0.99 (A.2); tau 1 (no target critic).
-# Policies: 3-64-1 on Pendulum, 17-128-128-6 on HalfCheetah (A.2).
-# n_timesteps: the budgets of the thesis's PSVF curves (Pendulum 2M, HalfCheetah 15M, Figures 2 and 17).
-# HalfCheetah trains on 300-step rollouts and is evaluated on the full 1000 steps (section 3.1).
+# PAVF (zoo key pavf): the working defaults; the class's own
+# defaults share their normalisation, warm-up and learning rates.
+# The thesis's settings as written: thesis/pavf.yml (-conf thesis/pavf.yml), whose notes
+# say where each value comes from. Changed from them here, for every env: observations
+# standardised inside the algorithm, statistics frozen after 10 warm-up episodes of fresh networks;
+# the thesis's learning rates kept;
+# n_timesteps: the benchmarks' budgets (Pendulum 1M, HalfCheetah 3M).
+# How they were chosen, on dev seeds: docs/guide/defaults.rst.
 
 Pendulum-v1:
-  n_timesteps: !!float 2e6
+  n_timesteps: !!float 1e6
   policy: 'MlpPolicy'
   embedding: 'flat'
   policy_kwargs: "dict(net_arch=dict(pi=[64], vf=[512, 512, 512]))"
@@ -23,9 +23,11 @@ Pendulum-v1:
   actor_steps: 10
   gamma: 0.99
   tau: 1.0
+  normalize_obs: True
+  warmup_episodes: 10
 
 HalfCheetah-v5:
-  n_timesteps: !!float 15e6
+  n_timesteps: !!float 3e6
   policy: 'MlpPolicy'
   env_kwargs: {max_episode_steps: 300}
   embedding: 'flat'
@@ -41,3 +43,5 @@ HalfCheetah-v5:
   actor_steps: 5
   gamma: 0.99
   tau: 1.0
+  normalize_obs: True
+  warmup_episodes: 10

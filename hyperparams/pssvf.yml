@@ -1,16 +1,15 @@
-# Parameter-Based Start State Value Function: sb3_pcvf.PSSVF (Faccio et al. 2021, thesis 2.8.1).
-# Pendulum: thesis appendix A.2, Table 1 ("PSSVF"); "hidden dims" = critic layers, "rb size" =
-# buffer_size (episodes). The policy is embedded by its flat parameters; the return is undiscounted
-# (class default gamma=1, as in the paper and the thesis's implementation).
-# HalfCheetah: not in the table (the thesis tuned only PSVF there, section 3.2): PSVF's HalfCheetah
-# settings (Table 1), except buffer_size, counted in episodes: 50000, every episode of the 15M-step
-# budget at 300 steps each (the table's 300000 would need about 23.5 GB of policies when full).
-# Policies: 3-64-1 on Pendulum, 17-128-128-6 on HalfCheetah (A.2).
-# n_timesteps: the budgets of the thesis's curves (Pendulum 2M, HalfCheetah 15M, Figures 2 and 17).
-# HalfCheetah trains on 300-step rollouts and is evaluated on the full 1000 steps (section 3.1).
+# PSSVF (zoo key pssvf): the working defaults; the class's own
+# defaults share their normalisation, warm-up and learning rates.
+# The thesis's settings as written: thesis/pssvf.yml (-conf thesis/pssvf.yml), whose notes
+# say where each value comes from. Changed from them here, for every env: observations
+# standardised inside the algorithm, statistics frozen after 10 warm-up episodes of fresh networks;
+# returns standardised;
+# the thesis's learning rates kept;
+# n_timesteps: the benchmarks' budgets (Pendulum 1M, HalfCheetah 3M).
+# How they were chosen, on dev seeds: docs/guide/defaults.rst.
 
 Pendulum-v1:
-  n_timesteps: !!float 2e6
+  n_timesteps: !!float 1e6
   policy: 'MlpPolicy'
   embedding: 'flat'
   policy_kwargs: "dict(net_arch=dict(pi=[64], vf=[512, 512, 512]))"
@@ -23,9 +22,12 @@ Pendulum-v1:
   batch_size: 32
   critic_steps: 10
   actor_steps: 10
+  normalize_obs: True
+  warmup_episodes: 10
+  normalize_targets: True
 
 HalfCheetah-v5:
-  n_timesteps: !!float 15e6
+  n_timesteps: !!float 3e6
   policy: 'MlpPolicy'
   env_kwargs: {max_episode_steps: 300}
   embedding: 'flat'
@@ -39,3 +41,6 @@ HalfCheetah-v5:
   batch_size: 32
   critic_steps: 5
   actor_steps: 5
+  normalize_obs: True
+  warmup_episodes: 10
+  normalize_targets: True

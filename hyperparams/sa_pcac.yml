@@ -1,12 +1,15 @@
-# State-Action PCAC: sb3_pcvf.PCAC with value_input="state_action" (key sa_pcac), thesis Algorithm 5.
-# Not explored in the thesis (section 3.3), so not in its tables: these are State PCAC's settings
-# (Table 1, "S PCAC"); the critic also takes the action.
-# Policies: 3-64-1 on Pendulum, 17-128-128-6 on HalfCheetah (A.2); gamma 0.99 (A.2).
-# n_timesteps: the budgets of State PCAC's curves (Pendulum 2M, HalfCheetah 15M, Figure 17).
-# HalfCheetah trains on 300-step rollouts and is evaluated on the full 1000 steps (section 3.1).
+# State-Action PCAC (zoo key sa_pcac): the working defaults; the class's own
+# defaults share their normalisation, warm-up and learning rates.
+# The thesis's settings as written: thesis/sa_pcac.yml (-conf thesis/sa_pcac.yml), whose notes
+# say where each value comes from. Changed from them here, for every env: observations
+# standardised inside the algorithm, statistics frozen after 10 warm-up episodes of fresh networks;
+# returns standardised;
+# the actor's learning rate decayed linearly from 1e-3 to 0 over the budget;
+# n_timesteps: the benchmarks' budgets (Pendulum 1M, HalfCheetah 3M).
+# How they were chosen, on dev seeds: docs/guide/defaults.rst.
 
 Pendulum-v1:
-  n_timesteps: !!float 2e6
+  n_timesteps: !!float 1e6
   policy: 'MlpPolicy'
   embedding: 'fingerprint'
   embedding_kwargs: {n_probes: 512}
@@ -15,15 +18,18 @@ Pendulum-v1:
   epsilon: 0.0
   random_policy_prob: 0.0
   critic_learning_rate: !!float 1e-3
-  learning_rate: !!float 1e-4
+  learning_rate: 'lin_1e-3'
   buffer_size: 200000
   batch_size: 32
   critic_steps: 10
   actor_steps: 10
   gamma: 0.99
+  normalize_obs: True
+  warmup_episodes: 10
+  normalize_targets: True
 
 HalfCheetah-v5:
-  n_timesteps: !!float 15e6
+  n_timesteps: !!float 3e6
   policy: 'MlpPolicy'
   env_kwargs: {max_episode_steps: 300}
   embedding: 'fingerprint'
@@ -39,3 +45,6 @@ HalfCheetah-v5:
   critic_steps: 8
   actor_steps: 7
   gamma: 0.99
+  normalize_obs: True
+  warmup_episodes: 10
+  normalize_targets: True

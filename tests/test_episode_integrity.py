@@ -12,6 +12,8 @@ from sb3_pcvf import PCAC, ComparingPCAC, NStepPCAC
 
 EPISODE_LENGTH = 7
 TINY = dict(
+    normalize_obs=False,
+    warmup_episodes=0,
     policy_kwargs=dict(net_arch=dict(pi=[4], vf=[8])),
     embedding_kwargs=dict(n_probes=2),
     critic_steps=1,

@@ -15,7 +15,9 @@ from stable_baselines3.common.logger import Logger
 from sb3_pcvf import PAVF, PCAC, PSSVF, PSVF, ComparingPCAC, NStepPCAC
 from sb3_pcvf.pcac import BootstrappedPCAC
 
-TINY = dict(policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16])), critic_steps=2, actor_steps=2)
+TINY = dict(
+    normalize_obs=False, warmup_episodes=0, policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16])), critic_steps=2, actor_steps=2
+)
 PROBES = dict(embedding_kwargs=dict(n_probes=4))
 CONFIGS = {
     "pcac_state": (PCAC, dict(value_input="state", **PROBES)),

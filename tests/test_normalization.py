@@ -121,7 +121,8 @@ def test_warm_up_resumes_after_save_load(tmp_path):
 
 
 def test_models_saved_before_the_options_load_as_they_trained(tmp_path):
-    model = PCAC("MlpPolicy", "Pendulum-v1", **TINY, **PROBES, seed=0).learn(200)
+    old_options = dict(normalize_obs=False, warmup_episodes=0)
+    model = PCAC("MlpPolicy", "Pendulum-v1", **old_options, **TINY, **PROBES, seed=0).learn(200)
     model.save(tmp_path / "model.zip")
     # The same zip without the attributes that did not exist then
     with zipfile.ZipFile(tmp_path / "model.zip") as archive:
@@ -140,7 +141,8 @@ def test_models_saved_before_the_options_load_as_they_trained(tmp_path):
 
 
 @pytest.mark.parametrize(
-    "options, match", [(dict(normalize_obs=True), "warmup_episodes >= 1"), (dict(warmup_episodes=-1), "warmup_episodes")]
+    "options, match",
+    [(dict(normalize_obs=True, warmup_episodes=0), "warmup_episodes >= 1"), (dict(warmup_episodes=-1), "warmup_episodes")],
 )
 def test_bad_warm_up_options(options, match):
     with pytest.raises(ValueError, match=match):

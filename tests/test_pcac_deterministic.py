@@ -5,7 +5,12 @@ from stable_baselines3.common.env_util import make_vec_env
 from sb3_pcvf import PCAC
 
 TINY = dict(
-    policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16])), embedding_kwargs=dict(n_probes=4), critic_steps=2, actor_steps=2
+    normalize_obs=False,
+    warmup_episodes=0,
+    policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16])),
+    embedding_kwargs=dict(n_probes=4),
+    critic_steps=2,
+    actor_steps=2,
 )
 
 

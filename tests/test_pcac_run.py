@@ -10,6 +10,8 @@ from sb3_pcvf import PCAC
 from sb3_pcvf.embeddings import EMBEDDINGS
 
 TINY = dict(
+    normalize_obs=False,
+    warmup_episodes=0,
     policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16])),
     embedding_kwargs=dict(n_probes=4),
     critic_steps=2,

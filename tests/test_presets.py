@@ -8,7 +8,12 @@ import pytest
 from sb3_pcvf import PCAC, ComparingPCAC, ComparingStartStatePCAC, StartStatePCAC, StateActionPCAC
 
 TINY = dict(
-    policy_kwargs=dict(net_arch=dict(pi=[4], vf=[8])), embedding_kwargs=dict(n_probes=2), critic_steps=1, actor_steps=1
+    normalize_obs=False,
+    warmup_episodes=0,
+    policy_kwargs=dict(net_arch=dict(pi=[4], vf=[8])),
+    embedding_kwargs=dict(n_probes=2),
+    critic_steps=1,
+    actor_steps=1,
 )
 # preset, general class, fixed value_input, the defaults it changes
 PRESETS = [

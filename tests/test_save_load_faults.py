@@ -18,7 +18,9 @@ from stable_baselines3.common.env_util import make_vec_env
 
 from sb3_pcvf import PCAC, PSSVF, PSVF, ComparingPCAC, NStepPCAC
 
-TINY = dict(policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16])), critic_steps=2, actor_steps=2)
+TINY = dict(
+    normalize_obs=False, warmup_episodes=0, policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16])), critic_steps=2, actor_steps=2
+)
 ROOT = Path(__file__).resolve().parent.parent
 
 
@@ -95,8 +97,8 @@ TRAIN_SCRIPT = textwrap.dedent(
     from sb3_pcvf import PCAC
 
     folder = sys.argv[1]
-    model = PCAC("MlpPolicy", "Pendulum-v1", policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16])),
-                 critic_steps=2, actor_steps=2, seed=0)
+    model = PCAC("MlpPolicy", "Pendulum-v1", normalize_obs=False, warmup_episodes=0,
+                 policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16])), critic_steps=2, actor_steps=2, seed=0)
     checkpoint = CheckpointCallback(200, folder, name_prefix="pcac", save_replay_buffer=True)
     model.learn(10**7, callback=checkpoint)
     """

@@ -13,7 +13,9 @@ from stable_baselines3.common.env_util import make_vec_env
 from sb3_pcvf import PAVF, PSSVF, PSVF, ComparingPCAC, NStepPCAC
 from sb3_pcvf.comparing import comparison_targets
 
-TINY = dict(policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16])), critic_steps=2, actor_steps=2)
+TINY = dict(
+    normalize_obs=False, warmup_episodes=0, policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16])), critic_steps=2, actor_steps=2
+)
 PROBES = dict(embedding_kwargs=dict(n_probes=4))
 # No gradient steps: only the replay rows matter
 FROZEN = dict(TINY, critic_steps=0, actor_steps=0)
@@ -252,7 +254,8 @@ def test_comparing_actor_meets_replay_policies_on_their_own_states(value_input):
 
 @pytest.mark.parametrize("actor_loss", ["logit", "bce"])
 def test_comparing_actor_losses_learn(actor_loss):
-    model = ComparingPCAC("MlpPolicy", "Pendulum-v1", actor_loss=actor_loss, **TINY, **PROBES, seed=0)
+    # A constant rate: the default decays to 0 by the one update at the end of this budget
+    model = ComparingPCAC("MlpPolicy", "Pendulum-v1", actor_loss=actor_loss, learning_rate=1e-4, **TINY, **PROBES, seed=0)
     before = model.actor.params.detach().clone()
     model.learn(200)
     assert not th.allclose(before, model.actor.params)
@@ -325,8 +328,9 @@ def test_bad_options(algo_class, options, option):
 
 
 def test_pssvf_can_standardise_its_returns():
-    model = PSSVF("MlpPolicy", "Pendulum-v1", normalize_targets=True, **TINY, seed=0)
+    model = PSSVF("MlpPolicy", "Pendulum-v1", **TINY, seed=0)
     model.learn(1000)
     returns = model.replay_buffer.data["target"][: model.replay_buffer.size()]
     np.testing.assert_allclose(model.target_rms.mean, returns.mean(), rtol=1e-3)
-    assert model.normalize_targets and PSSVF("MlpPolicy", "Pendulum-v1", **TINY).normalize_targets is False
+    # The default
+    assert PSSVF("MlpPolicy", "Pendulum-v1", **TINY).normalize_targets is True

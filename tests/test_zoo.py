@@ -31,6 +31,8 @@ BASELINES = ("ddpg", "td3", "sac", "ppo", "ars")
 # Tiny networks and few gradient steps: the commands, not the learning, are under test
 TINY = [
     "-params",
+    "normalize_obs:False",
+    "warmup_episodes:0",
     "policy_kwargs:dict(net_arch=dict(pi=[8],vf=[16]))",
     "embedding_kwargs:dict(n_probes=4)",
     "critic_steps:2",
@@ -74,7 +76,8 @@ def yml_entries() -> list[tuple[str, str, str]]:
     entries = []
     for path in sorted(HYPERPARAMS_DIR.rglob("*.yml")):
         conf = str(path.relative_to(HYPERPARAMS_DIR)) if path.parent != HYPERPARAMS_DIR else ""
-        algo = "pcac" if conf else path.stem
+        # embeddings/<name>.yml are State PCAC's; thesis/<key>.yml and <key>.yml their key's
+        algo = "pcac" if path.parent.name == "embeddings" else path.stem
         entries += [(algo, env_id, conf) for env_id in yaml.safe_load(path.read_text())]
     return entries
 
@@ -255,7 +258,7 @@ def test_every_yml_entry_builds_a_model(tmp_path, monkeypatch, algo, env_id, con
     if algo not in PCVF_ALGOS:
         return
     # Thesis policies: 3-64-1 on Pendulum, 17-128-128-6 on HalfCheetah (17-64-64-6 for the embedding comparison)
-    expected_actor = {"Pendulum-v1": [64], "HalfCheetah-v5": [64, 64] if conf else [128, 128]}[env_id]
+    expected_actor = {"Pendulum-v1": [64], "HalfCheetah-v5": [64, 64] if conf.startswith("embeddings") else [128, 128]}[env_id]
     assert model.policy.net_arch["pi"] == expected_actor
     # The replay buffer is allocated on the first insertion, not when the model is built
     assert model.replay_buffer.nbytes == 0

@@ -38,6 +38,7 @@ from typing import Any, Optional
 import numpy as np
 
 from benchmarks.results_csv import append_rows, finished_keys
+from benchmarks.thesis_settings import THESIS_PCAC_OPTIONS
 
 RESULTS_DIR = Path(__file__).parents[1] / "results" / "embeddings"
 ENV_ID = "Pendulum-v1"
@@ -91,7 +92,7 @@ def run(config: str, seed: int, timesteps: int, eval_episodes: int, output_dir: 
     th.set_num_threads(1)
     embedding, embedding_kwargs = CONFIGS[config]
     model = PCAC("MlpPolicy", make_vec_env(ENV_ID, seed=seed), value_input="state", embedding=embedding,
-                 embedding_kwargs=embedding_kwargs, seed=seed)  # fmt: skip
+                 embedding_kwargs=embedding_kwargs, **THESIS_PCAC_OPTIONS, seed=seed)  # fmt: skip
     before = probe_states(model.critic.embedding)
     start = time.perf_counter()
     model.learn(timesteps)

@@ -24,6 +24,7 @@ import torch as th
 
 from benchmarks.embeddings.rollouts import evaluate
 from benchmarks.results_csv import append_rows, finished_keys
+from benchmarks.thesis_settings import THESIS_PCAC_OPTIONS
 
 RESULTS_DIR = Path(__file__).parents[1] / "results" / "embeddings"
 CACHE_DIR = Path(__file__).parents[1] / "results" / "tmp" / "embeddings"
@@ -49,7 +50,7 @@ def train_critic(seed: int, timesteps: int, cache_dir: Path) -> Any:
         model = PCAC.load(path.with_suffix(".zip"), env=env)
         model.load_replay_buffer(path.with_suffix(".pkl"))
         return model
-    model = PCAC("MlpPolicy", env, value_input="start_state", buffer_size=1000, seed=seed)
+    model = PCAC("MlpPolicy", env, value_input="start_state", buffer_size=1000, **THESIS_PCAC_OPTIONS, seed=seed)
     model.learn(timesteps)
     cache_dir.mkdir(parents=True, exist_ok=True)
     model.save(path.with_suffix(".zip"))

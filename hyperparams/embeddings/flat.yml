@@ -1,5 +1,5 @@
 # State PCAC (key pcac) with the flat embedding: thesis section 4.3, appendix A.2.3, Table 5
-# (reinforcement learning embedding comparison). Use it with
+# (reinforcement learning embedding comparison), as written: no standardisation, no warm-up. Use it with
 #   python -m sb3_pcvf.train --algo pcac --env Pendulum-v1 -conf embeddings/flat.yml -f logs/embeddings-flat
 # "in states" = probe states (fingerprint) or neuron embedding size, "hidden dims" = critic layers,
 # "rb size" = buffer_size (transitions); gamma 0.99 (A.2).
@@ -23,6 +23,9 @@ Pendulum-v1:
   critic_steps: 10
   actor_steps: 10
   gamma: 0.99
+  normalize_obs: False
+  warmup_episodes: 0
+  normalize_targets: False
 
 HalfCheetah-v5:
   n_timesteps: !!float 3e7
@@ -41,3 +44,6 @@ HalfCheetah-v5:
   critic_steps: 5
   actor_steps: 5
   gamma: 0.99
+  normalize_obs: False
+  warmup_episodes: 0
+  normalize_targets: False

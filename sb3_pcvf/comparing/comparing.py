@@ -7,6 +7,7 @@ import torch as th
 import torch.nn.functional as F
 from stable_baselines3.common.policies import BasePolicy
 from stable_baselines3.common.type_aliases import GymEnv, Schedule
+from stable_baselines3.common.utils import LinearSchedule
 
 from sb3_pcvf.common.exploration import NoiseStd
 from sb3_pcvf.comparing.policies import ComparingPolicy, PairCritic
@@ -31,6 +32,12 @@ def comparison_targets(first: th.Tensor, second: th.Tensor, margin: float = 0.0)
     if margin == 0.0:
         return 0.5 * (1.0 + th.sign(first - second))
     return (first > second + margin).float()
+
+
+# The default learning rates, decayed linearly to 0 over the learn() budget: the actor's from 1e-4
+DEFAULT_LEARNING_RATE = LinearSchedule(1e-4, 0.0, 1.0)
+# and the critic's from 1e-3
+DEFAULT_CRITIC_LEARNING_RATE = LinearSchedule(1e-3, 0.0, 1.0)
 
 
 class ComparingPCAC(PCAC):
@@ -70,8 +77,10 @@ class ComparingPCAC(PCAC):
     :param actor_loss: ``"logit"`` or ``"bce"``
     :param embedding: Policy embedding: ``"flat"``, ``"linear"``, ``"fingerprint"``, ``"random_probes"`` or ``"neuron"``
     :param embedding_kwargs: Options of the embedding (``n_probes``, ``embedding_dim``, ...)
-    :param learning_rate: Actor learning rate (float or schedule)
-    :param critic_learning_rate: Critic learning rate, embedding included (float or schedule)
+    :param learning_rate: Actor learning rate (float or schedule; by default decayed linearly from 1e-4
+        to 0 over the ``learn()`` budget)
+    :param critic_learning_rate: Critic learning rate, embedding included (float or schedule; by default
+        decayed linearly from 1e-3 to 0)
     :param buffer_size: Maximum number of replay rows (transitions; episodes for ``"start_state"``)
     :param batch_size: Rows per gradient step (``batch_size // 2`` pairs per critic step; >= 2)
     :param critic_steps: Critic gradient steps per finished exploration episode
@@ -110,8 +119,8 @@ class ComparingPCAC(PCAC):
         actor_loss: str = "logit",
         embedding: str = "fingerprint",
         embedding_kwargs: Optional[dict[str, Any]] = None,
-        learning_rate: Union[float, Schedule] = 1e-4,
-        critic_learning_rate: Union[float, Schedule] = 1e-3,
+        learning_rate: Union[float, Schedule] = DEFAULT_LEARNING_RATE,
+        critic_learning_rate: Union[float, Schedule] = DEFAULT_CRITIC_LEARNING_RATE,
         buffer_size: int = 200_000,
         batch_size: int = 32,
         critic_steps: int = 10,
@@ -121,8 +130,8 @@ class ComparingPCAC(PCAC):
         epsilon: float = 0.1,
         random_policy_prob: float = 0.1,
         n_actors: int = 1,
-        normalize_obs: bool = False,
-        warmup_episodes: int = 0,
+        normalize_obs: bool = True,
+        warmup_episodes: int = 10,
         replay_sampling: str = "uniform",
         recency_exponent: float = 1.1,
         policy_kwargs: Optional[dict[str, Any]] = None,
@@ -144,10 +153,12 @@ class ComparingPCAC(PCAC):
         self.symmetric = symmetric
         self.margin = margin
         self.actor_loss = actor_loss
+        # The comparisons' labels do not depend on the returns' scale
         super().__init__(
             policy,
             env,
             value_input=value_input,
+            normalize_targets=False,
             embedding=embedding,
             embedding_kwargs=embedding_kwargs,
             learning_rate=learning_rate,
@@ -245,8 +256,10 @@ class ComparingStartStatePCAC(ComparingPCAC):
     :param actor_loss: ``"logit"`` or ``"bce"``
     :param embedding: Policy embedding: ``"flat"``, ``"linear"``, ``"fingerprint"``, ``"random_probes"`` or ``"neuron"``
     :param embedding_kwargs: Options of the embedding (``n_probes``, ``embedding_dim``, ...)
-    :param learning_rate: Actor learning rate (float or schedule)
-    :param critic_learning_rate: Critic learning rate, embedding included (float or schedule)
+    :param learning_rate: Actor learning rate (float or schedule; by default decayed linearly from 1e-4
+        to 0 over the ``learn()`` budget)
+    :param critic_learning_rate: Critic learning rate, embedding included (float or schedule; by default
+        decayed linearly from 1e-3 to 0)
     :param buffer_size: Maximum number of replay rows (episodes)
     :param batch_size: Rows per gradient step (``batch_size // 2`` pairs per critic step; >= 2)
     :param critic_steps: Critic gradient steps per finished exploration episode
@@ -282,8 +295,8 @@ class ComparingStartStatePCAC(ComparingPCAC):
         actor_loss: str = "logit",
         embedding: str = "fingerprint",
         embedding_kwargs: Optional[dict[str, Any]] = None,
-        learning_rate: Union[float, Schedule] = 1e-4,
-        critic_learning_rate: Union[float, Schedule] = 1e-3,
+        learning_rate: Union[float, Schedule] = DEFAULT_LEARNING_RATE,
+        critic_learning_rate: Union[float, Schedule] = DEFAULT_CRITIC_LEARNING_RATE,
         buffer_size: int = 1000,
         batch_size: int = 32,
         critic_steps: int = 10,
@@ -293,8 +306,8 @@ class ComparingStartStatePCAC(ComparingPCAC):
         epsilon: float = 0.1,
         random_policy_prob: float = 0.1,
         n_actors: int = 1,
-        normalize_obs: bool = False,
-        warmup_episodes: int = 0,
+        normalize_obs: bool = True,
+        warmup_episodes: int = 10,
         replay_sampling: str = "uniform",
         recency_exponent: float = 1.1,
         policy_kwargs: Optional[dict[str, Any]] = None,

@@ -10,6 +10,7 @@ from sb3_pcvf.common.base_class import Rollout, check_positive
 from sb3_pcvf.common.exploration import NoiseStd
 from sb3_pcvf.common.returns import discounted_returns_to_go
 from sb3_pcvf.pcac.bootstrapped import BootstrappedPCAC
+from sb3_pcvf.pcac.pcac import DEFAULT_LEARNING_RATE
 from sb3_pcvf.pcac.policies import BootstrappedPolicy
 
 
@@ -44,7 +45,8 @@ class NStepPCAC(BootstrappedPCAC):
     :param n_steps: Steps of each exploration policy before the next one takes over
     :param embedding: Policy embedding: ``"flat"``, ``"linear"``, ``"fingerprint"``, ``"random_probes"`` or ``"neuron"``
     :param embedding_kwargs: Options of the embedding (``n_probes``, ``embedding_dim``, ...)
-    :param learning_rate: Actor learning rate (float or schedule)
+    :param learning_rate: Actor learning rate (float or schedule; by default decayed linearly from 1e-3
+        to 0 over the ``learn()`` budget)
     :param critic_learning_rate: Critic learning rate, embedding included (float or schedule)
     :param buffer_size: Maximum number of replay rows (segments)
     :param batch_size: Minibatch size
@@ -79,7 +81,7 @@ class NStepPCAC(BootstrappedPCAC):
         n_steps: int = 50,
         embedding: str = "fingerprint",
         embedding_kwargs: Optional[dict[str, Any]] = None,
-        learning_rate: Union[float, Schedule] = 1e-4,
+        learning_rate: Union[float, Schedule] = DEFAULT_LEARNING_RATE,
         critic_learning_rate: Union[float, Schedule] = 1e-3,
         buffer_size: int = 5000,
         batch_size: int = 32,
@@ -91,8 +93,8 @@ class NStepPCAC(BootstrappedPCAC):
         epsilon: float = 0.0,
         random_policy_prob: float = 0.0,
         n_actors: int = 1,
-        normalize_obs: bool = False,
-        warmup_episodes: int = 0,
+        normalize_obs: bool = True,
+        warmup_episodes: int = 10,
         replay_sampling: str = "uniform",
         recency_exponent: float = 1.1,
         policy_kwargs: Optional[dict[str, Any]] = None,

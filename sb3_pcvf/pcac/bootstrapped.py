@@ -57,7 +57,8 @@ class BootstrappedPCAC(PCAC):
         if not 0.0 < tau <= 1.0:
             raise ValueError(f"tau must be in (0, 1] (1: no target critic), got {tau!r}")
         self.tau = tau
-        super().__init__(policy, env, value_input=value_input, **kwargs)
+        # Bootstrapped targets are not the stored returns, which normalize_targets standardises
+        super().__init__(policy, env, value_input=value_input, normalize_targets=False, **kwargs)
 
     def _policy_options(self) -> dict[str, Any]:
         return {**super()._policy_options(), "target_critic": self.tau < 1.0}

@@ -8,6 +8,7 @@ import torch.nn.functional as F
 from stable_baselines3.common.policies import BasePolicy
 from stable_baselines3.common.running_mean_std import RunningMeanStd
 from stable_baselines3.common.type_aliases import GymEnv, Schedule
+from stable_baselines3.common.utils import LinearSchedule
 
 from sb3_pcvf.common.base_class import BasePCVF, Rollout
 from sb3_pcvf.common.buffers import FieldSpec, PolicyBatch
@@ -15,6 +16,9 @@ from sb3_pcvf.common.exploration import NoiseStd
 from sb3_pcvf.common.policies import VALUE_INPUTS, PCVFPolicy
 from sb3_pcvf.common.returns import discounted_returns_to_go
 from sb3_pcvf.embeddings import check_embedding
+
+# The actor's default learning rate: decayed linearly from 1e-3 to 0 over the learn() budget
+DEFAULT_LEARNING_RATE = LinearSchedule(1e-3, 0.0, 1.0)
 
 
 class PCAC(BasePCVF):
@@ -46,7 +50,8 @@ class PCAC(BasePCVF):
     :param value_input: ``"state"``, ``"start_state"`` or ``"state_action"``
     :param embedding: Policy embedding: ``"flat"``, ``"linear"``, ``"fingerprint"``, ``"random_probes"`` or ``"neuron"``
     :param embedding_kwargs: Options of the embedding (``n_probes``, ``embedding_dim``, ...)
-    :param learning_rate: Actor learning rate (float or schedule)
+    :param learning_rate: Actor learning rate (float or schedule; by default decayed linearly from 1e-3
+        to 0 over the ``learn()`` budget)
     :param critic_learning_rate: Critic learning rate, embedding included (float or schedule)
     :param buffer_size: Maximum number of replay rows (transitions; episodes for ``"start_state"``)
     :param batch_size: Minibatch size
@@ -85,7 +90,7 @@ class PCAC(BasePCVF):
         value_input: str = "state",
         embedding: str = "fingerprint",
         embedding_kwargs: Optional[dict[str, Any]] = None,
-        learning_rate: Union[float, Schedule] = 1e-4,
+        learning_rate: Union[float, Schedule] = DEFAULT_LEARNING_RATE,
         critic_learning_rate: Union[float, Schedule] = 1e-3,
         buffer_size: int = 200_000,
         batch_size: int = 32,
@@ -96,9 +101,9 @@ class PCAC(BasePCVF):
         epsilon: float = 0.0,
         random_policy_prob: float = 0.0,
         n_actors: int = 1,
-        normalize_obs: bool = False,
-        warmup_episodes: int = 0,
-        normalize_targets: bool = False,
+        normalize_obs: bool = True,
+        warmup_episodes: int = 10,
+        normalize_targets: bool = True,
         replay_sampling: str = "uniform",
         recency_exponent: float = 1.1,
         policy_kwargs: Optional[dict[str, Any]] = None,
@@ -252,7 +257,8 @@ class StartStatePCAC(PCAC):
     :param value_input: Always ``"start_state"`` (any other value raises a ``ValueError``)
     :param embedding: Policy embedding: ``"flat"``, ``"linear"``, ``"fingerprint"``, ``"random_probes"`` or ``"neuron"``
     :param embedding_kwargs: Options of the embedding (``n_probes``, ``embedding_dim``, ...)
-    :param learning_rate: Actor learning rate (float or schedule)
+    :param learning_rate: Actor learning rate (float or schedule; by default decayed linearly from 1e-3
+        to 0 over the ``learn()`` budget)
     :param critic_learning_rate: Critic learning rate, embedding included (float or schedule)
     :param buffer_size: Maximum number of replay rows (episodes)
     :param batch_size: Minibatch size
@@ -289,7 +295,7 @@ class StartStatePCAC(PCAC):
         value_input: str = "start_state",
         embedding: str = "fingerprint",
         embedding_kwargs: Optional[dict[str, Any]] = None,
-        learning_rate: Union[float, Schedule] = 1e-4,
+        learning_rate: Union[float, Schedule] = DEFAULT_LEARNING_RATE,
         critic_learning_rate: Union[float, Schedule] = 1e-3,
         buffer_size: int = 1000,
         batch_size: int = 32,
@@ -300,9 +306,9 @@ class StartStatePCAC(PCAC):
         epsilon: float = 0.0,
         random_policy_prob: float = 0.0,
         n_actors: int = 1,
-        normalize_obs: bool = False,
-        warmup_episodes: int = 0,
-        normalize_targets: bool = False,
+        normalize_obs: bool = True,
+        warmup_episodes: int = 10,
+        normalize_targets: bool = True,
         replay_sampling: str = "uniform",
         recency_exponent: float = 1.1,
         policy_kwargs: Optional[dict[str, Any]] = None,
@@ -361,7 +367,8 @@ class StateActionPCAC(PCAC):
     :param value_input: Always ``"state_action"`` (any other value raises a ``ValueError``)
     :param embedding: Policy embedding: ``"flat"``, ``"linear"``, ``"fingerprint"``, ``"random_probes"`` or ``"neuron"``
     :param embedding_kwargs: Options of the embedding (``n_probes``, ``embedding_dim``, ...)
-    :param learning_rate: Actor learning rate (float or schedule)
+    :param learning_rate: Actor learning rate (float or schedule; by default decayed linearly from 1e-3
+        to 0 over the ``learn()`` budget)
     :param critic_learning_rate: Critic learning rate, embedding included (float or schedule)
     :param buffer_size: Maximum number of replay rows (transitions)
     :param batch_size: Minibatch size
@@ -398,7 +405,7 @@ class StateActionPCAC(PCAC):
         value_input: str = "state_action",
         embedding: str = "fingerprint",
         embedding_kwargs: Optional[dict[str, Any]] = None,
-        learning_rate: Union[float, Schedule] = 1e-4,
+        learning_rate: Union[float, Schedule] = DEFAULT_LEARNING_RATE,
         critic_learning_rate: Union[float, Schedule] = 1e-3,
         buffer_size: int = 200_000,
         batch_size: int = 32,
@@ -409,9 +416,9 @@ class StateActionPCAC(PCAC):
         epsilon: float = 0.0,
         random_policy_prob: float = 0.0,
         n_actors: int = 1,
-        normalize_obs: bool = False,
-        warmup_episodes: int = 0,
-        normalize_targets: bool = False,
+        normalize_obs: bool = True,
+        warmup_episodes: int = 10,
+        normalize_targets: bool = True,
         replay_sampling: str = "uniform",
         recency_exponent: float = 1.1,
         policy_kwargs: Optional[dict[str, Any]] = None,

@@ -1,0 +1,58 @@
+# The thesis as written, for Comparing State PCAC: use it with -conf thesis/cmp_pcac.yml. Observation and return
+# standardisation and warm-up are off, as the thesis's algorithms are written; the shipped
+# cmp_pcac.yml holds the working defaults.
+# Comparing State PCAC: sb3_pcvf.ComparingPCAC (value_input="state"), thesis section 5.2, Algorithm 3.
+# Thesis appendix A.2, Table 6 ("Comp State"): "in states" = fingerprint probe states, "hidden dims"
+# = critic layers, "rb size" = buffer_size (transitions). gamma 0.99 (A.2).
+# Policies: 3-64-1 on Pendulum, 17-128-128-6 on HalfCheetah (A.2).
+# Not in the table: symmetric, margin, actor_loss (the thesis's comparison: a plain pair critic,
+# no margin, logit actor loss) and n_timesteps, the budgets of the thesis's curves
+# (Pendulum 2M, HalfCheetah 15M, Figures 14 and 17).
+# HalfCheetah trains on 300-step rollouts and is evaluated on the full 1000 steps (section 3.1).
+
+Pendulum-v1:
+  n_timesteps: !!float 2e6
+  policy: 'MlpPolicy'
+  value_input: 'state'
+  symmetric: False
+  margin: 0.0
+  actor_loss: 'logit'
+  embedding: 'fingerprint'
+  embedding_kwargs: {n_probes: 512}
+  policy_kwargs: "dict(net_arch=dict(pi=[64], vf=[512, 512, 512]))"
+  noise_std: 0.2
+  epsilon: 0.1
+  random_policy_prob: 0.1
+  critic_learning_rate: !!float 1e-3
+  learning_rate: !!float 1e-4
+  buffer_size: 200000
+  batch_size: 32
+  critic_steps: 10
+  actor_steps: 10
+  gamma: 0.99
+  normalize_obs: False
+  warmup_episodes: 0
+
+HalfCheetah-v5:
+  n_timesteps: !!float 15e6
+  policy: 'MlpPolicy'
+  env_kwargs: {max_episode_steps: 300}
+  value_input: 'state'
+  symmetric: False
+  margin: 0.0
+  actor_loss: 'logit'
+  embedding: 'fingerprint'
+  embedding_kwargs: {n_probes: 220}
+  policy_kwargs: "dict(net_arch=dict(pi=[128, 128], vf=[1024, 1024, 1024]))"
+  noise_std: 0.077
+  epsilon: 0.1
+  random_policy_prob: 0.0
+  critic_learning_rate: !!float 1e-3
+  learning_rate: !!float 5e-5
+  buffer_size: 300000
+  batch_size: 32
+  critic_steps: 16
+  actor_steps: 1
+  gamma: 0.99
+  normalize_obs: False
+  warmup_episodes: 0
