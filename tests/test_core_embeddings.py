@@ -89,3 +89,25 @@ def test_fingerprint_is_the_policy_response_at_its_probes():
 def test_bad_embedding_options(name, kwargs, match):
     with pytest.raises(ValueError, match=match):
         make_embedding(name, POLICY, kwargs)
+
+
+def scale_output_layer(params: th.Tensor, factor: float) -> th.Tensor:
+    """The same network with the last layer's weights and bias multiplied by ``factor``."""
+    scaled = params.clone()
+    n_last = POLICY.hidden_sizes[-1] * POLICY.action_dim + POLICY.action_dim
+    scaled[:, -n_last:] *= factor
+    return scaled
+
+
+@pytest.mark.parametrize("output_translation", [True, False])
+def test_neuron_embedding_translates_the_output_layer_as_the_thesis(output_translation):
+    embedding = make_embedding("neuron", POLICY, {"embedding_dim": 5, "output_translation": output_translation})
+    assert len(embedding.translations) == (POLICY.n_layers if output_translation else POLICY.n_layers - 1)
+    params = POLICY.init_params(8)
+    with th.no_grad():
+        doubled, plain = embedding(scale_output_layer(params, 2.0)), embedding(params)
+    if output_translation:
+        # The output vectors went through a ReLU network: not linear in the last layer's parameters
+        assert th.all(plain >= 0) and not th.allclose(doubled, 2 * plain)
+    else:
+        th.testing.assert_close(doubled, 2 * plain)

@@ -65,7 +65,7 @@ def closed_form(embedding: str, size: int, obs_dim: int, action_dim: int, hidden
     - linear: ``P * size + size`` (one ``nn.Linear(P, size)``);
     - fingerprint: ``size * obs_dim`` (the probe states);
     - neuron: ``obs_dim * size`` (input neuron vectors) ``+ L * size`` (a bias vector per layer)
-      ``+ (L - 1) * (size ** 2 + size)`` (a ``Linear(size, size)`` translation between layers), ``L = hidden_layers + 1``;
+      ``+ L * (size ** 2 + size)`` (a ``Linear(size, size)`` translation after every layer), ``L = hidden_layers + 1``;
     - flat, random_probes: 0.
 
     :param embedding: Embedding name
@@ -82,7 +82,7 @@ def closed_form(embedding: str, size: int, obs_dim: int, action_dim: int, hidden
         return size * obs_dim
     if embedding == "neuron":
         n_layers = hidden_layers + 1
-        return obs_dim * size + n_layers * size + (n_layers - 1) * (size**2 + size)
+        return obs_dim * size + n_layers * size + n_layers * (size**2 + size)
     return 0
 
 
