@@ -4,40 +4,58 @@ import sys
 
 import pytest
 
+TINY_RUN = ["--timesteps", "600", "--eval-freq", "200", "--eval-episodes", "1", "--no-progress-bar"]
 
-def test_quickstart_trains_and_prints_evaluation(tmp_path):
+
+def test_quickstart_trains_prints_evaluation_and_draws_the_curve(tmp_path):
     result = subprocess.run(
-        [sys.executable, "-m", "sb3_pcvf", "--timesteps", "400", "--eval-episodes", "1", "--save", str(tmp_path / "m")],
+        [sys.executable, "-m", "sb3_pcvf", *TINY_RUN, "--save", str(tmp_path / "m"), "--plot", str(tmp_path / "c.png")],
         capture_output=True,
         text=True,
         check=True,
         cwd=tmp_path,
     )
-    assert result.stdout.startswith("Comparing Start State PCAC on Pendulum-v1 after 400 steps (seed 0)")
-    assert re.search(r"evaluation return -?\d+\.\d \+/- \d+\.\d over 1 episodes", result.stdout)
+    assert result.stdout.startswith("State PCAC on Pendulum-v1 after 600 steps (seed 0, ")
+    assert re.search(r"evaluation return -?\d+\.\d \+/- \d+\.\d over 1 episodes: (not )?solved \(>= -200\)", result.stdout)
     assert (tmp_path / "m.zip").exists()
+    assert (tmp_path / "c.png").read_bytes().startswith(b"\x89PNG")
+    # Run outside the repository: the committed TD3 curves are found next to the package
+    assert "no TD3 reference" not in result.stdout
 
 
-def test_quickstart_rejects_bad_budget(tmp_path):
+def test_quickstart_shows_a_progress_bar(tmp_path):
     result = subprocess.run(
-        [sys.executable, "-m", "sb3_pcvf", "--timesteps", "0"], capture_output=True, text=True, cwd=tmp_path
-    )
-    assert result.returncode != 0 and "--timesteps must be > 0" in result.stderr
-
-
-def test_quickstart_runs_state_pcac_too(tmp_path):
-    result = subprocess.run(
-        [sys.executable, "-m", "sb3_pcvf", "--algo", "pcac", "--timesteps", "400", "--eval-episodes", "1"],
+        [sys.executable, "-m", "sb3_pcvf", "--timesteps", "400", "--eval-freq", "0", "--eval-episodes", "1", "--plot", ""],
         capture_output=True,
         text=True,
         check=True,
         cwd=tmp_path,
     )
-    assert result.stdout.startswith("State PCAC on Pendulum-v1 after 400 steps")
+    assert "400/400" in result.stdout + result.stderr
+
+
+@pytest.mark.parametrize(
+    "options, message",
+    [(["--timesteps", "0"], "--timesteps must be > 0"), (["--eval-freq", "-1"], "--eval-freq must be >= 0")],
+)
+def test_quickstart_rejects_bad_options(tmp_path, options, message):
+    result = subprocess.run([sys.executable, "-m", "sb3_pcvf", *options], capture_output=True, text=True, cwd=tmp_path)
+    assert result.returncode != 0 and message in result.stderr
+
+
+def test_quickstart_runs_comparing_start_state_pcac_too(tmp_path):
+    result = subprocess.run(
+        [sys.executable, "-m", "sb3_pcvf", "--algo", "cmp_ss_pcac", *TINY_RUN, "--plot", ""],
+        capture_output=True,
+        text=True,
+        check=True,
+        cwd=tmp_path,
+    )
+    assert result.stdout.startswith("Comparing Start State PCAC on Pendulum-v1 after 600 steps")
 
 
 def test_quickstart_settings_are_the_zoo_entries():
-    """The quick start's models have the hyperparameters of the shipped zoo files (thesis Tables 1 and 6)."""
+    """The quick start's models have the hyperparameters of the shipped zoo files."""
     yaml = pytest.importorskip("yaml")
     from importlib.resources import files
 
@@ -56,9 +74,15 @@ def test_quickstart_settings_are_the_zoo_entries():
             "critic_steps",
             "actor_steps",
             "gamma",
+            "normalize_obs",
+            "warmup_episodes",
         ):
             assert getattr(model, name) == entry[name], (key, name)
-        assert model.learning_rate == entry["learning_rate"] and model.critic_learning_rate == entry["critic_learning_rate"]
+        for name in ("learning_rate", "critic_learning_rate"):
+            value = entry[name]
+            initial = float(value[len("lin_") :]) if isinstance(value, str) else value
+            schedule = model.lr_schedule if name == "learning_rate" else model.critic_lr_schedule
+            assert schedule(1.0) == pytest.approx(initial) and (schedule(0.0) == 0) == isinstance(value, str), (key, name)
         assert (
             model.embedding == entry["embedding"]
             and model.critic.embedding.probes.shape[0] == entry["embedding_kwargs"]["n_probes"]
