@@ -1,10 +1,11 @@
 """
-Write ``benchmarks/RESULTS.md`` from the committed CSVs of :mod:`benchmarks.run`: per env a table
-(final evaluation, mean +/- std over seeds, IQM with a 95% stratified-bootstrap interval by
-``rliable``, env steps, training time), the thesis's and rl-zoo3's published figures beside ours,
-learning curves (mean +/- std over seeds) against env steps and against wall-clock as PNG, and the
-ablations. ``benchmarks/RESULTS_embeddings.md``, when it exists, is appended as it is. Nothing else is
-written (the README is not generated)::
+Write ``benchmarks/RESULTS.md`` from the committed CSVs of :mod:`benchmarks.run`: the headline table of the
+shipped defaults on the test seeds with the time to threshold, then per env a table of the development
+runs (final evaluation, mean +/- std over seeds, IQM with a 95% stratified-bootstrap interval by
+``rliable``, env steps, training time), the thesis's and rl-zoo3's published figures beside ours, and
+learning curves (mean +/- std over seeds) against env steps and against wall-clock as PNG. The ablations,
+critic diagnostics and final-policy re-evaluations go to ``benchmarks/RESULTS_ablations.md``;
+``benchmarks/RESULTS_embeddings.md`` is linked. Nothing else is written (the README is not generated)::
 
     python -m benchmarks.report [--results benchmarks/results] [--output benchmarks/RESULTS.md]
 """
@@ -24,12 +25,24 @@ import pandas as pd  # noqa: E402
 from arch.bootstrap import IIDBootstrap  # noqa: E402
 from rliable import metrics  # noqa: E402
 
-from benchmarks.suites import ABLATIONS, HALFCHEETAH, PENDULUM, SUITES, find_spec, issue_budget, suite_of  # noqa: E402
+from benchmarks.suites import (  # noqa: E402
+    ABLATIONS,
+    HALFCHEETAH,
+    PCVF_KEYS,
+    PENDULUM,
+    SUITES,
+    TEST_SEED,
+    find_spec,
+    suite_budget,
+    suite_of,
+)
 
 BENCHMARKS = Path(__file__).parent
 RESULTS = BENCHMARKS / "results"
 OUTPUT = BENCHMARKS / "RESULTS.md"
 EMBEDDINGS = BENCHMARKS / "RESULTS_embeddings.md"
+# Written beside the main page
+ABLATIONS_PAGE = "RESULTS_ablations.md"
 BOOTSTRAP_REPS = 2000
 # The run sets of HalfCheetah PCVF runs that the headline ratio against TD3 takes its best variant from
 HALFCHEETAH_SUITES = ("halfcheetah", "ablation-halfcheetah")
@@ -166,6 +179,20 @@ ABLATION_PUBLISHED = {
 }
 
 
+# The targets of the shipped defaults, mean final evaluation over the test seeds (no seed of pcac or cmp_ss_pcac
+# below -400 on Pendulum)
+HEADLINE_TARGETS: dict[tuple[str, str], float] = {
+    **{(PENDULUM, key): -400.0 for key in PCVF_KEYS},
+    (PENDULUM, "cmp_ss_pcac"): -170.0,
+    (PENDULUM, "pcac"): -200.0,
+    (PENDULUM, "nstep_pcac"): -200.0,
+    (HALFCHEETAH, "pcac"): 2000.0,
+}
+HEADLINE_FLOOR = {(PENDULUM, "pcac"): -400.0, (PENDULUM, "cmp_ss_pcac"): -400.0}
+# Returns at which the time-to-threshold tables measure each env
+THRESHOLDS = {PENDULUM: (-200.0,), HALFCHEETAH: (1000.0, 2000.0, 3000.0)}
+
+
 def load_summary(results: Path) -> pd.DataFrame:
     """
     :param results: Results folder
@@ -260,7 +287,7 @@ def table(results: Path, summary: pd.DataFrame, env: str, algos: list[str], acto
         seeds = sorted(rows.seed.tolist())
         scores = rows.eval_mean.to_numpy(dtype=float)
         curves = load_curves(results, env, algo, seeds)
-        budget = issue_budget(env, algo)
+        budget = suite_budget(env, algo)
         steps = float(rows.env_steps.median())
         spec = find_spec(env, algo)
         if spec is not None and spec.match_wall:
@@ -316,7 +343,7 @@ def commands(summary: pd.DataFrame, env: str, algos: list[str]) -> str:
     lines = []
     for algo in algos:
         rows = summary[(summary.env == env) & (summary.algo == algo)]
-        suite, budget = suite_of(env, algo), issue_budget(env, algo)
+        suite, budget = suite_of(env, algo), suite_budget(env, algo)
         if suite is None:
             lines.append(f"- `{algo}`: not a run of any set in `benchmarks/suites.py`")
             continue
@@ -486,6 +513,119 @@ def mean_std_text(values: pd.Series) -> str:
     return f"{values.mean():.1f} +/- {values.std(ddof=1):.1f}" if len(values) > 1 else f"{values.mean():.1f} (1 seed)"
 
 
+def configurations_tried(summary: pd.DataFrame, env: str, key: str) -> int:
+    """
+    :param summary: Summary rows of the development seeds
+    :param env: Environment id
+    :param key: Zoo key
+    :return: How many configurations of ``key`` were run on the development seeds of ``env``, the thesis's
+        settings and every ablation and default candidate included
+    """
+    labels = set(summary[summary.env == env].algo)
+    return sum(1 for label in labels if (spec := find_spec(env, label)) is not None and spec.key == key)
+
+
+def headline(results: Path, test: pd.DataFrame, dev: pd.DataFrame, env: str) -> Optional[str]:
+    """
+    :param results: Results folder
+    :param test: Summary rows of the test seeds
+    :param dev: Summary rows of the development seeds
+    :param env: Environment id
+    :return: The headline table of the shipped defaults on the test seeds, or None without such rows
+    """
+    rows = test[test.env == env]
+    if rows.empty:
+        return None
+    reevaluated = pd.read_csv(results / "final_policies.csv") if (results / "final_policies.csv").exists() else None
+    header = ["key", "test seeds", "env steps", "final eval, mean +/- std", "IQM [95% CI]", "worst seed",
+              "re-evaluated on 100 episodes", "target", "configurations tried on dev seeds"]  # fmt: skip
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    for algo in in_suite_order(env, set(rows.algo)):
+        group = rows[rows.algo == algo].sort_values("seed")
+        scores = group.eval_mean.to_numpy(dtype=float)
+        iqm, low, high = iqm_interval(scores)
+        spread = f" +/- {scores.std(ddof=1):.1f}" if len(scores) > 1 else " (1 seed)"
+        again = "-"
+        if reevaluated is not None:
+            match = reevaluated[(reevaluated.env == env) & (reevaluated.algo == algo) & (reevaluated.episodes == 100)]
+            match = match[match.seed.isin(group.seed)]
+            if len(match):
+                again = f"{mean_std_text(match.eval_mean)} ({len(match)} seeds)"
+        target = HEADLINE_TARGETS.get((env, algo))
+        target_text = "-" if target is None else f">= {target:g}"
+        if (env, algo) in HEADLINE_FLOOR:
+            target_text += f", no seed < {HEADLINE_FLOOR[(env, algo)]:g}"
+        spec = find_spec(env, algo)
+        tried = configurations_tried(dev, env, spec.key) if spec is not None and spec.key in PCVF_KEYS else "-"
+        lines.append(
+            f"| `{algo}` | {seed_list(list(group.seed))} | {steps_text(float(group.env_steps.median()))} | "
+            f"**{scores.mean():.1f}**{spread} | {iqm:.1f} [{low:.1f}, {high:.1f}] | {scores.min():.1f} | {again} | "
+            f"{target_text} | {tried} |"
+        )
+    return (
+        f"The shipped defaults (`hyperparams/<key>.yml`, the classes' defaults) on fresh test seeds ({TEST_SEED} on), "
+        "each run once after the choice was frozen; the zoo baselines at their zoo settings on the same seeds. "
+        "*final eval*: each seed's last evaluation (10 episodes), mean +/- sample std over seeds; *re-evaluated*: each "
+        "seed's final model on 100 other episodes (`benchmarks.final_policies`); *configurations tried*: every "
+        "configuration of that key run on the development seeds (0-4), the thesis's settings and every ablation "
+        "included, from which the default was chosen.\n\n" + "\n".join(lines)
+    )
+
+
+def first_reaching(curve: pd.DataFrame, threshold: float) -> Optional[pd.Series]:
+    """
+    :param curve: Learning curve of one seed
+    :param threshold: Return to reach
+    :return: Its first evaluation at or above ``threshold``, None if none is
+    """
+    reached = curve[curve.eval_mean >= threshold]
+    return None if reached.empty else reached.iloc[0]
+
+
+def time_to_threshold(results: Path, summary: pd.DataFrame, env: str, algos: list[str]) -> Optional[str]:
+    """
+    :param results: Results folder
+    :param summary: Summary rows of the seeds to count
+    :param env: Environment id
+    :param algos: Run labels
+    :return: Per label and threshold, the training CPU seconds and env steps to its first evaluation at or
+        above the threshold (median and range over the seeds that reached it) and the ratio of the medians to
+        TD3's, or None without TD3 runs
+    """
+    header = ["algo", "threshold", "seeds that reached it", "CPU s, median [range]", "env steps, median [range]",
+              "CPU s / TD3's"]  # fmt: skip
+    lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
+    td3_median: dict[float, float] = {}
+    for algo in ["td3", *[algo for algo in algos if algo != "td3"]]:
+        rows = summary[(summary.env == env) & (summary.algo == algo)]
+        if rows.empty:
+            continue
+        curves = load_curves(results, env, algo, sorted(rows.seed))
+        for threshold in THRESHOLDS[env]:
+            firsts = [first for curve in curves if (first := first_reaching(curve, threshold)) is not None]
+            if not firsts:
+                lines.append(f"| `{algo}` | {threshold:g} | 0 of {len(curves)} | - | - | - |")
+                continue
+            cpu = np.array([first.cpu_s for first in firsts])
+            steps = np.array([first.env_steps for first in firsts])
+            if algo == "td3":
+                td3_median[threshold] = float(np.median(cpu))
+            ratio = f"{np.median(cpu) / td3_median[threshold]:.2f}" if td3_median.get(threshold) else "-"
+            lines.append(
+                f"| `{algo}` | {threshold:g} | {len(firsts)} of {len(curves)} | {np.median(cpu):.0f} "
+                f"[{cpu.min():.0f}, {cpu.max():.0f}] | {steps_text(float(np.median(steps)))} "
+                f"[{steps_text(float(steps.min()))}, {steps_text(float(steps.max()))}] | {ratio} |"
+            )
+    if not td3_median:
+        return None
+    return (
+        "Time to threshold: the training CPU seconds (one core, evaluations left out: the curves' `cpu_s`) and env "
+        "steps to each seed's first evaluation at or above the threshold, over the seeds that reached it; the "
+        "ratio is of the medians, to TD3's. A loaded machine inflates CPU seconds far less than wall-clock.\n\n"
+        + "\n".join(lines)
+    )
+
+
 def final_policies(path: Path, summary: pd.DataFrame) -> str:
     """
     :param path: ``final_policies.csv`` of :mod:`benchmarks.final_policies`
@@ -589,10 +729,10 @@ def report(results: Path, output: Path, embeddings: Path) -> str:
     """
     :param results: Results folder
     :param output: The markdown file to write
-    :param embeddings: Markdown appended as it is, when it exists
-    :return: The markdown written
+    :param embeddings: The embedding studies' markdown, linked when it exists
+    :return: The main page's markdown (the ablations go to ``RESULTS_ablations.md`` beside it)
     """
-    summary = load_summary(results)
+    summary = everything = load_summary(results)
     dates = sorted(set(summary.date))
     parts = [
         "# Benchmarks: PCVF against the zoo baselines",
@@ -614,40 +754,72 @@ def report(results: Path, output: Path, embeddings: Path) -> str:
         "episodes of one trained agent, ours the sample standard deviation (ddof=1) over seeds of each seed's mean.",
     ]
     envs = sorted(set(summary.env), key=lambda env: (env != PENDULUM, env))
+    test, summary = summary[summary.seed >= TEST_SEED], summary[summary.seed < TEST_SEED]
+    for env in envs:
+        headline_text = headline(results, test, summary, env)
+        if headline_text:
+            algos = in_suite_order(env, set(test[test.env == env].algo))
+            parts += [
+                f"## {env}: the defaults on test seeds",
+                headline_text,
+                section(results, test, env, algos, f"{env}_test", output, table(results, test, env, algos)),
+            ]
+            timing = time_to_threshold(results, test, env, algos)
+            if timing:
+                parts.append(timing)
     for env in envs:
         algos = [
             algo for algo in in_suite_order(env, set(summary[summary.env == env].algo)) if suite_of(env, algo) not in ABLATIONS
         ]
         if algos:
             table_text = table(results, summary, env, algos)
-            parts += [f"## {env}", section(results, summary, env, algos, env, output, table_text)]
+            parts += [
+                f"## {env}: thesis settings and baselines, development seeds",
+                "The thesis's settings (`-conf thesis/<key>.yml`, labels `<key>-thesis`) and the zoo baselines on the "
+                "development seeds: what the defaults were chosen against, not headline figures.",
+                section(results, summary, env, algos, env, output, table_text),
+            ]
             ratio = wall_ratio(results, summary, env, HALFCHEETAH_SUITES) if env == HALFCHEETAH else None
             if ratio:
                 parts.append(ratio)
+    studies = [
+        "# Ablations and studies",
+        f"Generated by `python -m benchmarks.report` on {datetime.date.today().isoformat()}, as "
+        f"[RESULTS.md]({output.name}), whose notes on the columns hold here too. Development seeds only: every "
+        "ablation changes the thesis's settings (`-conf thesis/<key>.yml`).",
+    ]
     for suite in ABLATIONS:
         env = SUITES[suite][0].env
         labels = [spec.name for spec in SUITES[suite] if spec.name in set(summary[summary.env == env].algo)]
         if labels:
             table_text = table(results, summary, env, labels, actors=suite == "ablation-actors")
-            parts += [
+            studies += [
                 f"## Ablation `{suite}` ({env})",
                 ABLATION_PUBLISHED[suite],
                 section(results, summary, env, labels, suite, output, table_text),
             ]
             ratio = wall_ratio(results, summary, env, (suite,)) if env == HALFCHEETAH else None
             if ratio:
-                parts.append(ratio)
+                studies.append(ratio)
     if (results / "critic_diagnostics.csv").exists():
-        parts += ["## What State PCAC's critic knows about the actor's neighbourhood (Pendulum-v1)",
-                  critic_diagnostics(results / "critic_diagnostics.csv")]  # fmt: skip
+        studies += ["## What State PCAC's critic knows about the actor's neighbourhood (Pendulum-v1)",
+                    critic_diagnostics(results / "critic_diagnostics.csv")]  # fmt: skip
     if (results / "final_policies.csv").exists():
-        parts += ["## Final policies on more evaluation episodes", final_policies(results / "final_policies.csv", summary)]
+        studies += [
+            "## Final policies on more evaluation episodes",
+            final_policies(results / "final_policies.csv", everything),
+        ]
         if (results / "final_policy_episodes.csv").exists():
-            parts.append(final_policy_angles(results / "final_policy_episodes.csv"))
+            studies.append(final_policy_angles(results / "final_policy_episodes.csv"))
         if (results / "final_policy_flips.csv").exists():
-            parts.append(final_policy_flips(results / "final_policy_flips.csv"))
+            studies.append(final_policy_flips(results / "final_policy_flips.csv"))
+    ablations = output.with_name(ABLATIONS_PAGE)
+    ablations.write_text("\n\n".join(studies) + "\n")
+    links = [f"- [{ABLATIONS_PAGE}]({ABLATIONS_PAGE}): every ablation, the critic diagnostics and the final policies "
+             "re-evaluated on more episodes"]  # fmt: skip
     if embeddings.exists():
-        parts.append(embeddings.read_text().strip())
+        links.append(f"- [{embeddings.name}]({os.path.relpath(embeddings, output.parent)}): the embedding studies")
+    parts += ["## More results", "\n".join(links)]
     text = "\n\n".join(parts) + "\n"
     output.write_text(text)
     return text
@@ -657,7 +829,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--results", type=Path, default=RESULTS, help="results folder of benchmarks.run")
     parser.add_argument("--output", type=Path, default=OUTPUT, help="markdown file to write")
-    parser.add_argument("--embeddings", type=Path, default=EMBEDDINGS, help="markdown appended as it is, if it exists")
+    parser.add_argument("--embeddings", type=Path, default=EMBEDDINGS, help="markdown of the embedding studies, linked")
     args = parser.parse_args()
     report(args.results, args.output, args.embeddings)
     print(f"wrote {args.output}")

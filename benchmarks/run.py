@@ -103,6 +103,8 @@ class Run:
             "--eval-freq", str(self.eval_freq), "--eval-episodes", str(self.eval_episodes),
             "-f", str(log_folder), "--num-threads", str(self.threads),
         ]  # fmt: skip
+        if self.spec.conf is not None:
+            command += ["-conf", self.spec.conf]
         params = [f"{name}:{value}" for name, value in self.spec.params.items()] + list(self.extra_params)
         return command + (["-params", *params] if params else [])
 
@@ -413,7 +415,7 @@ def plan(args: argparse.Namespace, summary_rows: list[dict[str, str]]) -> list[R
         if spec.match_wall and max_wall is None:
             print(f"skipping {spec.name} on {spec.env}: no finished PCVF run to match its wall-clock (or pass --max-wall)")
             continue
-        seeds = args.seeds if args.seeds is not None else range(spec.seeds)
+        seeds = args.seeds if args.seeds is not None else range(spec.first_seed, spec.first_seed + spec.seeds)
         runs += [
             Run(
                 spec,
@@ -437,7 +439,13 @@ def main() -> None:
     parser.add_argument(
         "--algos", nargs="+", default=None, help="only these labels of the suite (a key that is no label: all its entries)"
     )
-    parser.add_argument("--seeds", type=int, nargs="+", default=None, help="default: 0 .. the suite's seed count - 1")
+    parser.add_argument(
+        "--seeds",
+        type=int,
+        nargs="+",
+        default=None,
+        help="default: the suite's seeds (0-4 for development runs, 100 on for test runs)",
+    )
     parser.add_argument("--timesteps", type=int, default=None, help="budget in env steps (default: the suite's)")
     parser.add_argument("--eval-episodes", type=int, default=10, help="deterministic episodes per evaluation")
     parser.add_argument("--n-evals", type=int, default=20, help="evaluations per run (besides step 0)")

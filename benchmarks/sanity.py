@@ -4,7 +4,7 @@ Sanity run of one algorithm class on Pendulum-v1 with its default settings: trai
 
     python benchmarks/sanity.py CLASS STEPS SEED ['{"kwarg": value}']
 
-The issue-3 sanity logs in ``benchmarks/results/sanity/`` were printed by this script.
+The sanity logs in ``benchmarks/results/sanity/`` were printed by this script.
 """
 
 import json

@@ -5,7 +5,7 @@ A :class:`Spec` is one (env, algorithm key, options) with its budget; its ``labe
 folder ``benchmarks/results/<env>/<label>/`` and the row's ``algo`` column in ``summary.csv``.
 """
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Optional
 
 from sb3_pcvf.embeddings.neuron import INPUT_INITS
@@ -18,6 +18,8 @@ PCVF_KEYS = ("pcac", "ss_pcac", "sa_pcac", "nstep_pcac", "cmp_pcac", "cmp_ss_pca
 # pcac (Figures 13, 14, 17), but State PCAC at its settings stays at its untrained level by 1M here (its 2M run for
 # the State PCAC target is pcac-normalized-2M of ablation-pcac)
 PENDULUM_BEST = ("cmp_ss_pcac", "cmp_pcac", "nstep_pcac")
+# Headline runs use seeds from here on, never used to choose a setting; development seeds are 0-4
+TEST_SEED = 100
 # The thesis's best HalfCheetah variants (Figures 14, 17)
 HALFCHEETAH_BEST = ("cmp_pcac", "nstep_pcac", "cmp_ss_pcac")
 
@@ -30,9 +32,13 @@ class Spec:
     :param budget: Env steps (the suite's budget)
     :param label: Name of the run in the results (default: ``key``)
     :param params: Hyperparameters overriding the yml entry (the zoo's ``-params``), as ``name: value`` strings
-    :param seeds: Number of seeds the issue asks for (seeds ``0 .. seeds - 1``)
+    :param seeds: Number of seeds (``first_seed .. first_seed + seeds - 1``)
     :param eval_freq: Evaluation period in env steps (default: ``budget // n_evals`` of the runner)
     :param match_wall: Limit the training time to that of the PCVF runs on the same env
+    :param conf: Hyperparameter file instead of the shipped ``<key>.yml`` (the zoo's ``-conf``), e.g.
+        ``thesis/pcac.yml``
+    :param first_seed: First seed: 0 for the development seeds that choices are made on, ``TEST_SEED`` for the
+        headline runs of a frozen choice
     """
 
     env: str
@@ -43,6 +49,8 @@ class Spec:
     seeds: int = 5
     eval_freq: Optional[int] = None
     match_wall: bool = False
+    conf: Optional[str] = None
+    first_seed: int = 0
 
     @property
     def name(self) -> str:
@@ -315,15 +323,52 @@ DEFAULT_CANDIDATES = {
     ),
 }
 
+
+def on_thesis_settings(specs: list[Spec]) -> list[Spec]:
+    """
+    :param specs: Runs of PCVF keys (others are returned unchanged)
+    :return: The same runs over the thesis's settings (``hyperparams/thesis/<key>.yml``) instead of the shipped
+        defaults; a plain key's label gets ``-thesis`` (``pcac-thesis``, ``cmp_ss_pcac-thesis-2M``)
+    """
+    converted = []
+    for spec in specs:
+        if spec.key not in PCVF_KEYS:
+            converted.append(spec)
+            continue
+        label = spec.label
+        if not label:
+            label = f"{spec.key}-thesis"
+        elif label.startswith(f"{spec.key}-") and label[len(spec.key) + 1 :] in ("2M",):
+            label = f"{spec.key}-thesis-{label[len(spec.key) + 1 :]}"
+        converted.append(replace(spec, label=label, conf=f"thesis/{spec.key}.yml", first_seed=0))
+    return converted
+
+
 ZOO_PENDULUM_BUDGETS = {"td3": 20_000, "ddpg": 20_000, "sac": 20_000, "ppo": 100_000, "ars": 2_000_000}
 
+# The shipped defaults of every PCVF key and the zoo baselines, on the test seeds
+PENDULUM_PCVF = [Spec(PENDULUM, key, 1_000_000, first_seed=TEST_SEED) for key in PCVF_KEYS]
+PENDULUM_BEST_2M = [Spec(PENDULUM, key, 2_000_000, label=f"{key}-2M", first_seed=TEST_SEED) for key in PENDULUM_BEST]
+HALFCHEETAH_PCVF = [Spec(HALFCHEETAH, key, 3_000_000, seeds=3, first_seed=TEST_SEED) for key in HALFCHEETAH_BEST]
+
 SUITES: dict[str, list[Spec]] = {
-    "pendulum-pcvf": [Spec(PENDULUM, key, 1_000_000) for key in PCVF_KEYS],
-    "pendulum-best": [Spec(PENDULUM, key, 2_000_000, label=f"{key}-2M") for key in PENDULUM_BEST],
-    "pendulum-baselines": [Spec(PENDULUM, key, budget) for key, budget in ZOO_PENDULUM_BUDGETS.items()],
+    "pendulum-pcvf": PENDULUM_PCVF,
+    "pendulum-best": PENDULUM_BEST_2M,
+    "pendulum-baselines": [Spec(PENDULUM, key, budget, first_seed=TEST_SEED) for key, budget in ZOO_PENDULUM_BUDGETS.items()],
     "halfcheetah": [
-        *(Spec(HALFCHEETAH, key, 3_000_000, seeds=3) for key in HALFCHEETAH_BEST),
+        *HALFCHEETAH_PCVF,
         # As long as the PCVF runs train (wall-clock), evaluated as often as them in env steps
+        *(
+            Spec(HALFCHEETAH, key, 3_000_000, seeds=3, eval_freq=25_000, match_wall=True, first_seed=TEST_SEED)
+            for key in ("td3", "ppo")
+        ),
+    ],
+    # The same runs at the thesis's settings, on the development seeds (the rows of "thesis settings"), with the
+    # baselines that were run beside them
+    "pendulum-thesis": on_thesis_settings(PENDULUM_PCVF + PENDULUM_BEST_2M),
+    "pendulum-baselines-dev": [Spec(PENDULUM, key, budget) for key, budget in ZOO_PENDULUM_BUDGETS.items()],
+    "halfcheetah-thesis": [
+        *on_thesis_settings(HALFCHEETAH_PCVF),
         *(Spec(HALFCHEETAH, key, 3_000_000, seeds=3, eval_freq=25_000, match_wall=True) for key in ("td3", "ppo")),
     ],
     # n = 50 is the yml's (thesis Table 6): the pendulum-pcvf run; the others on 3 seeds, as the other ablations
@@ -456,6 +501,9 @@ ABLATIONS = (
     "ablation-embeddings",
     "ablation-halfcheetah",
 )
+# Every ablation and candidate changes the thesis's settings, on the development seeds
+for _suite in ABLATIONS:
+    SUITES[_suite] = on_thesis_settings(SUITES[_suite])
 
 
 def find_spec(env: str, label: str) -> Optional[Spec]:
@@ -467,7 +515,7 @@ def find_spec(env: str, label: str) -> Optional[Spec]:
     return next((spec for specs in SUITES.values() for spec in specs if spec.env == env and spec.name == label), None)
 
 
-def issue_budget(env: str, label: str) -> Optional[int]:
+def suite_budget(env: str, label: str) -> Optional[int]:
     """
     :param env: Environment id
     :param label: Run label

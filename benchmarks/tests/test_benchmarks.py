@@ -28,9 +28,11 @@ from sb3_pcvf import PCAC  # noqa: E402
 from sb3_pcvf.exp_manager import PCVFExperimentManager  # noqa: E402
 from sb3_pcvf.zoo import register  # noqa: E402
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 # Tiny networks and few gradient steps: the runner, not the learning, is under test
 TINY = [
+    "normalize_obs:False",
+    "warmup_episodes:0",
     "policy_kwargs:dict(net_arch=dict(pi=[8],vf=[16]))",
     "embedding_kwargs:dict(n_probes=4)",
     "critic_steps:1",
@@ -260,12 +262,14 @@ def test_every_ablation_change_reaches_the_model(tmp_path, monkeypatch, spec):
 @pytest.mark.parametrize(
     "suite, algos, expected",
     [
-        ("ablation-probes", ["cmp_ss_pcac"], ["cmp_ss_pcac"]),
-        ("ablation-probes", ["cmp_ss_pcac-probes10", "cmp_ss_pcac"], ["cmp_ss_pcac", "cmp_ss_pcac-probes10"]),
+        ("ablation-probes", ["cmp_ss_pcac-thesis"], ["cmp_ss_pcac-thesis"]),
+        ("ablation-probes", ["cmp_ss_pcac-probes10", "cmp_ss_pcac-thesis"], ["cmp_ss_pcac-thesis", "cmp_ss_pcac-probes10"]),
         ("ablation-embeddings", ["pcac"], ["pcac-flat-2M", "pcac-neuron-2M", "pcac-fingerprint-2M"]),
-        # n = 50 is the plain key's entry
-        ("ablation-nstep", ["nstep_pcac"], ["nstep_pcac"]),
-        ("ablation-nstep", ["nstep_pcac-n25", "nstep_pcac"], ["nstep_pcac-n25", "nstep_pcac"]),
+        # n = 50 is the thesis's entry
+        ("ablation-nstep", ["nstep_pcac-thesis"], ["nstep_pcac-thesis"]),
+        ("ablation-nstep", ["nstep_pcac-n25", "nstep_pcac-thesis"], ["nstep_pcac-n25", "nstep_pcac-thesis"]),
+        # A key without a label of its own in the suite: all its entries
+        ("pendulum-thesis", ["cmp_ss_pcac"], ["cmp_ss_pcac-thesis", "cmp_ss_pcac-thesis-2M"]),
         ("ablation-comparing-2M", ["cmp_ss_pcac-lin_lr-2M"], ["cmp_ss_pcac-lin_lr-2M"]),
     ],
 )
@@ -385,6 +389,36 @@ def write_fake_run(results: Path, env: str, algo: str, seed: int, steps: list[in
                 eval_std=50.0, eval_episodes=10, date="2026-12-13")  # fmt: skip
 
 
+def test_report_headline_takes_the_test_seeds_only(tmp_path):
+    results = tmp_path / "results"
+    rows = []
+    for seed in (0, 1, 100, 101, 102):
+        # The fake curves rise linearly from -1500 to the final return: -200 is first reached at step 950k of 1M
+        rows.append(write_fake_run(results, "Pendulum-v1", "pcac", seed, list(range(0, 1_000_001, 50_000)), -150.0))
+        rows.append(write_fake_run(results, "Pendulum-v1", "td3", seed, list(range(0, 20_001, 1000)), -140.0 - seed % 10))
+    rows.append(write_fake_run(results, "Pendulum-v1", "pcac-thesis", 0, list(range(0, 1_000_001, 50_000)), -1300.0))
+    for row in rows:
+        append_summary(results / "summary.csv", row)
+    text = report.report(results, tmp_path / "RESULTS.md", tmp_path / "none.md")
+
+    headline = text.split("## Pendulum-v1: the defaults on test seeds")[1].split("\n## ")[0]
+    pcac = next(line for line in headline.splitlines() if line.startswith("| `pcac` | 100-102"))
+    # three test seeds, the target, and the configurations of pcac run on the development seeds (pcac, pcac-thesis)
+    assert "**-150.0** +/- 0.0" in pcac and ">= -200, no seed < -400" in pcac and pcac.endswith("| 2 |")
+    td3 = next(line for line in headline.splitlines() if line.startswith("| `td3` | 100-102"))
+    assert "**-141.0** +/- 1.0" in td3
+    # Time to -200 from the test seeds' curves only, as a ratio of medians to TD3's
+    cpu = {}
+    for algo in ("pcac", "td3"):
+        curves = report.load_curves(results, "Pendulum-v1", algo, [100, 101, 102])
+        cpu[algo] = float(np.median([report.first_reaching(curve, -200.0).cpu_s for curve in curves]))
+        line = next(line for line in headline.splitlines() if line.startswith(f"| `{algo}` | -200 |"))
+        assert "| 3 of 3 |" in line and f"| {cpu[algo]:.0f} [" in line
+    assert headline.count("| `pcac` | -200 |") == 1 and f"| {cpu['pcac'] / cpu['td3']:.2f} |" in headline
+    dev = text.split("thesis settings and baselines, development seeds")[1]
+    assert "| `pcac-thesis` | 0 |" in dev and "| `pcac` | 0,1 |" in dev
+
+
 def test_report_from_fake_csvs(tmp_path):
     results = tmp_path / "results"
     rows = []
@@ -407,7 +441,10 @@ def test_report_from_fake_csvs(tmp_path):
     text = report.report(results, output, embeddings)
 
     assert output.read_text() == text
-    assert "## Pendulum-v1" in text and "## HalfCheetah-v5" in text and "## Ablation `ablation-actors`" in text
+    ablations = (tmp_path / report.ABLATIONS_PAGE).read_text()
+    assert "## Pendulum-v1" in text and "## HalfCheetah-v5" in text and "## Ablation `ablation-actors`" in ablations
+    assert f"[{report.ABLATIONS_PAGE}]({report.ABLATIONS_PAGE})" in text and "[RESULTS_embeddings.md]" in text
+    text = text + ablations
     assert "-170.0 +/- 15.8" in text  # td3: mean and sample std (ddof=1) over the 5 seeds
     assert "| 200k | 1M (**shorter run**) |" in text  # pcac ran 200k of its 1M
     assert "20k |" in text and "(**shorter run**)" not in text.split("`td3`")[1].split("\n")[0]
@@ -446,7 +483,7 @@ def test_report_from_fake_csvs(tmp_path):
     # Last quarter of td3 seed 0: the evaluations at 15k..20k steps
     td3_curve = report.load_curves(results, "Pendulum-v1", "td3", [0])[0]
     assert report.last_quarter_mean(td3_curve) == pytest.approx(td3_curve.eval_mean.iloc[-6:].mean())
-    assert text.rstrip().endswith("verbatim | text")
+    assert "verbatim" not in text  # linked, not appended
     iqm_line = next(line for line in text.splitlines() if line.startswith("| `td3`") and "20k" in line)
     assert "IQM" not in iqm_line and "[" in iqm_line
     for name in ("Pendulum-v1", "HalfCheetah-v5", "ablation-actors"):

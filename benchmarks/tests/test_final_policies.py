@@ -30,8 +30,10 @@ from benchmarks.final_policies import (  # noqa: E402
 from benchmarks.run import read_csv  # noqa: E402
 from sb3_pcvf import PCAC  # noqa: E402
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 TINY = [
+    "normalize_obs:False",
+    "warmup_episodes:0",
     "policy_kwargs:dict(net_arch=dict(pi=[8],vf=[16]))",
     "embedding_kwargs:dict(n_probes=4)",
     "critic_steps:1",

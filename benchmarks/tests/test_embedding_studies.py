@@ -115,7 +115,7 @@ def test_probes_of_a_saved_model_and_its_initial_probes(tmp_path):
 
     from sb3_pcvf.zoo import PCVF_ALGOS
 
-    model = PCVF_ALGOS["cmp_ss_pcac"]("MlpPolicy", make_vec_env("Pendulum-v1", seed=3), seed=3, embedding_kwargs=dict(n_probes=6),
+    model = PCVF_ALGOS["cmp_ss_pcac"]("MlpPolicy", make_vec_env("Pendulum-v1", seed=3), seed=3, embedding_kwargs=dict(n_probes=6), normalize_obs=False, warmup_episodes=0,
                                       policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16])))  # fmt: skip
     initial = probes.probe_states(model.critic.embedding)
     model.learn(1000)
@@ -137,7 +137,7 @@ def test_probes_of_a_saved_model_trained_under_vecnormalize_are_denormalised(tmp
     from sb3_pcvf.zoo import PCVF_ALGOS
 
     env = VecNormalize(make_vec_env("Pendulum-v1", seed=3), norm_reward=False)
-    model = PCVF_ALGOS["pcac"]("MlpPolicy", env, seed=3, embedding_kwargs=dict(n_probes=6),
+    model = PCVF_ALGOS["pcac"]("MlpPolicy", env, seed=3, embedding_kwargs=dict(n_probes=6), normalize_obs=False, warmup_episodes=0,
                                policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16])))  # fmt: skip
     model.learn(1000)
     # the zoo's layout: <folder>/Pendulum-v1.zip and <folder>/Pendulum-v1/vecnormalize.pkl

@@ -23,10 +23,12 @@ from benchmarks.checkpoint import latest_checkpoint
 from benchmarks.ray_backend import is_lost
 from benchmarks.run import SUMMARY_COLUMNS, RunKilled, append_summary, read_csv
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(__file__).resolve().parents[2]
 RAY = str(Path(sys.executable).with_name("ray"))
 # Tiny networks and few gradient steps: the dispatch, not the learning, is under test
 TINY = [
+    "normalize_obs:False",
+    "warmup_episodes:0",
     "policy_kwargs:dict(net_arch=dict(pi=[8],vf=[16]))",
     "embedding_kwargs:dict(n_probes=4)",
     "critic_steps:1",
