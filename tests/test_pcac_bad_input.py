@@ -1,9 +1,12 @@
+import re
+
 import gymnasium as gym
 import numpy as np
 import pytest
 from gymnasium import spaces
 
-from sb3_pcvf import PCAC, PSSVF
+from sb3_pcvf import PCAC, PSSVF, ComparingPCAC
+from sb3_pcvf.pcac import BootstrappedPCAC
 
 
 class DictObsEnv(gym.Env):
@@ -106,3 +109,15 @@ def test_a_buffer_larger_than_the_free_memory_warns():
         model = PSSVF("MlpPolicy", "Pendulum-v1", buffer_size=10**9)
     # Nothing is allocated before the first rows arrive
     assert model.replay_buffer.nbytes == 0
+
+
+@pytest.mark.parametrize(
+    "algo_class, value_input, accepted",
+    [
+        (BootstrappedPCAC, "start_state", "('state', 'state_action')"),
+        (ComparingPCAC, "state_action", "('state', 'start_state')"),
+    ],
+)
+def test_each_class_names_the_value_inputs_it_accepts(algo_class, value_input, accepted):
+    with pytest.raises(ValueError, match=re.escape(f"value_input must be one of {accepted}, got {value_input!r}")):
+        algo_class("MlpPolicy", "Pendulum-v1", value_input=value_input)

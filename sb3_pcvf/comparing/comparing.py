@@ -107,6 +107,8 @@ class ComparingPCAC(PCAC):
     """
 
     policy_aliases: ClassVar[dict[str, type[BasePolicy]]] = {"MlpPolicy": ComparingPolicy}
+    # The value inputs this class accepts (checked once, in PCAC.__init__)
+    value_inputs: ClassVar[tuple[str, ...]] = COMPARING_VALUE_INPUTS
     policy: ComparingPolicy
 
     def __init__(
@@ -142,8 +144,6 @@ class ComparingPCAC(PCAC):
         device: Union[th.device, str] = "auto",
         _init_setup_model: bool = True,
     ) -> None:
-        if value_input not in COMPARING_VALUE_INPUTS:
-            raise ValueError(f"value_input must be one of {COMPARING_VALUE_INPUTS}, got {value_input!r}")
         if margin < 0:
             raise ValueError(f"margin must be >= 0, got {margin!r}")
         if actor_loss not in ACTOR_LOSSES:

@@ -42,6 +42,8 @@ class BootstrappedPCAC(PCAC):
     """
 
     policy_aliases: ClassVar[dict[str, type[BasePolicy]]] = {"MlpPolicy": BootstrappedPolicy}
+    # The value inputs this class accepts (checked once, in PCAC.__init__)
+    value_inputs: ClassVar[tuple[str, ...]] = BOOTSTRAPPED_VALUE_INPUTS
     policy: BootstrappedPolicy
 
     def __init__(
@@ -52,8 +54,6 @@ class BootstrappedPCAC(PCAC):
         tau: float = 1.0,
         **kwargs: Any,
     ) -> None:
-        if value_input not in BOOTSTRAPPED_VALUE_INPUTS:
-            raise ValueError(f"value_input must be one of {BOOTSTRAPPED_VALUE_INPUTS}, got {value_input!r}")
         if not 0.0 < tau <= 1.0:
             raise ValueError(f"tau must be in (0, 1] (1: no target critic), got {tau!r}")
         self.tau = tau

@@ -82,6 +82,8 @@ class PCAC(BasePCVF):
     """
 
     policy_aliases: ClassVar[dict[str, type[BasePolicy]]] = {"MlpPolicy": PCVFPolicy}
+    # The value inputs this class accepts (checked once, in PCAC.__init__)
+    value_inputs: ClassVar[tuple[str, ...]] = VALUE_INPUTS
 
     def __init__(
         self,
@@ -114,8 +116,8 @@ class PCAC(BasePCVF):
         device: Union[th.device, str] = "auto",
         _init_setup_model: bool = True,
     ) -> None:
-        if value_input not in VALUE_INPUTS:
-            raise ValueError(f"value_input must be one of {VALUE_INPUTS}, got {value_input!r}")
+        if value_input not in self.value_inputs:
+            raise ValueError(f"value_input must be one of {self.value_inputs}, got {value_input!r}")
         check_embedding(embedding, embedding_kwargs)
         self.value_input = value_input
         self.embedding = embedding
