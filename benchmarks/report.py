@@ -46,31 +46,23 @@ ABLATIONS_PAGE = "RESULTS_ablations.md"
 BOOTSTRAP_REPS = 2000
 # The run sets of HalfCheetah PCVF runs that the headline ratio against TD3 takes its best variant from
 HALFCHEETAH_SUITES = ("halfcheetah", "ablation-halfcheetah")
-ZOO = "rl-zoo3 benchmark.md"
-# Published figures, with their sources; "about" figures are read off the thesis's plots (+/- 100)
-PUBLISHED: dict[tuple[str, str], str] = {
-    ("Pendulum-v1", "td3"): f"-151.9 +/- 90.2 @ 20k ({ZOO})",
-    ("Pendulum-v1", "ddpg"): f"-152.1 +/- 94.3 @ 20k ({ZOO}); -151 (thesis 5.4, v0)",
-    ("Pendulum-v1", "sac"): f"-157.0 +/- 88.7 @ 20k ({ZOO})",
-    ("Pendulum-v1", "ppo"): f"-172.2 +/- 104.2 @ 100k ({ZOO}); -170 (thesis 5.4, v0)",
-    ("Pendulum-v1", "ars"): f"-212.5 +/- 160.4 @ 2M ({ZOO})",
-    ("Pendulum-v1", "nstep_pcac"): "about -250 @ 2M (thesis Fig. 13/17, v0)",
-    ("Pendulum-v1", "cmp_ss_pcac"): "about -270 @ 2M (thesis Fig. 14/17, v0)",
-    ("Pendulum-v1", "cmp_pcac"): "about -650 @ 2M (thesis Fig. 14, v0)",
-    ("Pendulum-v1", "pcac"): "about -430 @ 2M (thesis Fig. 17, v0)",
-    ("Pendulum-v1", "pssvf"): "about -600 @ 2M (thesis Fig. 2/17, v0)",
-    ("Pendulum-v1", "psvf"): "about -1,400 @ 2M (thesis Fig. 2/17, v0)",
-    ("HalfCheetah-v5", "td3"): f"9,656 +/- 970 @ 1M (v3, {ZOO})",
-    ("HalfCheetah-v5", "ddpg"): "10,269 (v2, thesis 5.4)",
-    ("HalfCheetah-v5", "sac"): f"9,535 +/- 100 @ 1M (v3, {ZOO})",
-    ("HalfCheetah-v5", "ppo"): f"5,819 +/- 664 @ 1M (v3, {ZOO}); 5,616 (v2, thesis 5.4)",
-    ("HalfCheetah-v5", "ars"): f"4,815 +/- 1,341 @ 12M (v3, {ZOO})",
-    ("HalfCheetah-v5", "nstep_pcac"): "about 2,600-3,300 @ 15M (thesis Fig. 13/17, v2)",
-    ("HalfCheetah-v5", "cmp_ss_pcac"): "about 2,900 @ 15M (thesis Fig. 17, v2)",
-    ("HalfCheetah-v5", "cmp_pcac"): "about 3,800 @ 15M (thesis Fig. 14, v2)",
-    ("HalfCheetah-v5", "pcac"): "about 2,500 @ 15M (thesis Fig. 17, v2)",
-    ("HalfCheetah-v5", "psvf"): "about 400-700 (thesis Fig. 2/17, v2)",
-}
+# The published reference figures with their sources (env, algo, figure, source); "about" figures are read off
+# the thesis's plots (+/- 100), the thesis used Pendulum-v0 and HalfCheetah-v2, the zoo HalfCheetah-v3
+REFERENCE_FIGURES = BENCHMARKS / "reference_figures.csv"
+
+
+def load_published(path: Path = REFERENCE_FIGURES) -> dict[tuple[str, str], str]:
+    """
+    :param path: The reference figures' CSV
+    :return: Per (env, algo), its published figures with their sources, as table text
+    """
+    published: dict[tuple[str, str], list[str]] = {}
+    for row in pd.read_csv(path, dtype=str).itertuples():
+        published.setdefault((row.env, row.algo), []).append(f"{row.figure} ({row.source})")
+    return {key: "; ".join(figures) for key, figures in published.items()}
+
+
+PUBLISHED = load_published()
 # What the thesis reports for each ablation (read off its plots: thesis 5.1, 5.3)
 ABLATION_PUBLISHED = {
     "defaults-pendulum": "Not in the thesis: candidates for working defaults, on the development seeds only (0-4), "
