@@ -181,6 +181,8 @@ HEADLINE_TARGETS: dict[tuple[str, str], float] = {
     (HALFCHEETAH, "pcac"): 2000.0,
 }
 HEADLINE_FLOOR = {(PENDULUM, "pcac"): -400.0, (PENDULUM, "cmp_ss_pcac"): -400.0}
+# The baselines drawn on every learning-curve panel
+REFERENCE_CURVES = ("td3", "ppo")
 # Returns at which the time-to-threshold tables measure each env
 THRESHOLDS = {PENDULUM: (-200.0,), HALFCHEETAH: (1000.0, 2000.0, 3000.0)}
 
@@ -373,17 +375,26 @@ def plot(results: Path, summary: pd.DataFrame, env: str, algos: list[str], x: st
     :param path: PNG file
     :param title: Plot title
     """
-    figure, axis = plt.subplots(figsize=(8, 5))
+    figure, axis = plt.subplots(figsize=(10, 5))
     ends = []
-    for algo in algos:
+    # TD3 and PPO on every panel as the reference, where the summary has them
+    references = [algo for algo in REFERENCE_CURVES if algo not in algos and algo in set(summary[summary.env == env].algo)]
+    shown = [*algos, *references]
+    # One colour per curve (tab10, or tab20 beyond ten); zoo baselines dashed, PCVF runs solid
+    palette = plt.get_cmap("tab10" if len(shown) <= 10 else "tab20").colors
+    for index, algo in enumerate(shown):
         seeds = sorted(summary[(summary.env == env) & (summary.algo == algo)].seed.tolist())
         curves = load_curves(results, env, algo, seeds)
         if not curves:
             continue
         xs, mean, std = mean_curve(curves, x, "eval_mean")
         ends.append(xs[-1])
-        axis.plot(xs, mean, label=f"{algo} ({len(curves)} seed{'s' if len(curves) > 1 else ''})")
-        axis.fill_between(xs, mean - std, mean + std, alpha=0.2)
+        spec = find_spec(env, algo)
+        baseline = (spec.key if spec is not None else algo) not in PCVF_KEYS
+        color = palette[index % len(palette)]
+        label = f"{algo} ({len(curves)} seed{'s' if len(curves) > 1 else ''})"
+        axis.plot(xs, mean, color=color, linestyle="--" if baseline else "-", label=label)
+        axis.fill_between(xs, mean - std, mean + std, color=color, alpha=0.15)
     # Budgets from 20k to 2M steps: a log axis (the evaluation at step 0 drops out of it)
     if ends and max(ends) > 20 * min(ends):
         axis.set_xscale("log")
@@ -391,7 +402,7 @@ def plot(results: Path, summary: pd.DataFrame, env: str, algos: list[str], x: st
     axis.set_ylabel("evaluation return (deterministic, mean +/- std over seeds)")
     axis.set_title(title)
     axis.grid(alpha=0.3)
-    axis.legend(fontsize=8)
+    axis.legend(fontsize=8, loc="center left", bbox_to_anchor=(1.01, 0.5))
     figure.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
     figure.savefig(path, dpi=100)
