@@ -100,7 +100,7 @@ class FrozenCriticProbe:
 
         critic = self.model.policy.critic
         with th.no_grad():
-            embeddings = critic.embedding(th.as_tensor(params[None], dtype=th.float32))
+            embeddings = critic.embed(th.as_tensor(params[None], dtype=th.float32))
             index = th.zeros(len(self.start_obs), dtype=th.long)
             values = critic(embeddings, obs=th.as_tensor(self.start_obs), embedding_index=index)
         if self.model.normalize_targets:

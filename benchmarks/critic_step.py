@@ -182,7 +182,7 @@ def critic_step_pieces(model: PCAC, steps: int) -> dict[str, float]:
         clock = [time.perf_counter()]
         batch = model.replay_buffer.sample(model.batch_size)
         clock.append(time.perf_counter())
-        embeddings = critic.embedding(batch.policy_params)
+        embeddings = critic.embed(batch.policy_params)
         clock.append(time.perf_counter())
         values = critic(embeddings, embedding_index=batch.policy_index, **model._critic_inputs(batch.data))
         loss = F.mse_loss(values, model._critic_targets(batch))

@@ -1,7 +1,7 @@
 import pytest
 import torch as th
 
-from sb3_pcvf.common.critics import PolicyConditionedCritic
+from sb3_pcvf.common.critics import PairCritic, PolicyConditionedCritic
 from sb3_pcvf.common.functional_policy import FunctionalPolicy
 from sb3_pcvf.embeddings import make_embedding
 
@@ -34,3 +34,23 @@ def test_embedding_index_equals_repeated_embeddings():
     index = th.tensor([0, 1, 1, 0, 1])
     obs = th.randn(5, 3)
     th.testing.assert_close(critic(embeddings, obs=obs, embedding_index=index), critic(embeddings[index], obs=obs))
+
+
+@pytest.mark.parametrize("state_dim", [3, 0])
+@pytest.mark.parametrize("antisymmetric", [True, False])
+def test_pair_critic_indexes_distinct_embeddings(state_dim, antisymmetric):
+    critic = PairCritic(make_embedding("flat", POLICY), state_dim, [8], antisymmetric)
+    params = th.randn(3, POLICY.n_params)
+    embeddings = critic.embed(params)
+    first, second = th.tensor([0, 2, 1, 0]), th.tensor([1, 1, 2, 2])
+    obs = {"obs_1": th.randn(4, 3), "obs_2": th.randn(4, 3)} if state_dim else {}
+    indexed = critic(embeddings, embedding_index_1=first, embedding_index_2=second, **obs)
+    # Rows of the concatenation [s_1, phi_1, s_2, phi_2] through the MLP, the second term swapped if antisymmetric
+    members = [embeddings[first], embeddings[second]]
+    if state_dim:
+        members = [th.cat([obs["obs_1"], members[0]], dim=1), th.cat([obs["obs_2"], members[1]], dim=1)]
+    expected = critic.mlp(th.cat(members, dim=1)).squeeze(-1)
+    if antisymmetric:
+        expected = expected - critic.mlp(th.cat(members[::-1], dim=1)).squeeze(-1)
+    th.testing.assert_close(indexed, expected)
+    assert indexed.shape == (4,)

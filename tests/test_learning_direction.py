@@ -109,11 +109,14 @@ def value_of_actor(model, index: int) -> float:
     batch = model.replay_buffer.sample(size, indices=np.arange(size))
     params = model.policy.actors[index].params
     with th.no_grad():
-        embedding = critic.embedding(params[None])
+        embedding = critic.embed(params[None])
         if isinstance(model, ComparingPCAC):
-            others = critic.embedding(batch.policy_params)[batch.policy_index]
+            embeddings = th.cat([embedding, critic.embed(batch.policy_params)])
             obs = batch.data.get("obs")
-            logits = critic(embedding.expand(size, -1), others, obs_1=obs, obs_2=obs)
+            first = th.zeros(size, dtype=th.long)
+            logits = critic(
+                embeddings, obs_1=obs, obs_2=obs, embedding_index_1=first, embedding_index_2=1 + batch.policy_index
+            )
             return logits.mean().item()
         if model.value_input == "start_state":
             return critic(embedding).item()
@@ -188,7 +191,7 @@ def critic_values(model, params: np.ndarray, obs: np.ndarray) -> th.Tensor:
     params_t = th.as_tensor(params)
     obs_t = th.as_tensor(obs)
     with th.no_grad():
-        embedding = critic.embedding(params_t[None])
+        embedding = critic.embed(params_t[None])
         if model.value_input == "start_state":
             return critic(embedding)
         inputs = dict(obs=obs_t)
@@ -203,8 +206,9 @@ def pair_logits(model, first: np.ndarray, second: np.ndarray, obs: np.ndarray) -
     obs_t = th.as_tensor(obs) if model.value_input == "state" else None
     n_rows = len(obs)
     with th.no_grad():
-        embeddings = critic.embedding(th.as_tensor(np.stack([first, second])))
-        return critic(embeddings[:1].expand(n_rows, -1), embeddings[1:].expand(n_rows, -1), obs_1=obs_t, obs_2=obs_t)
+        embeddings = critic.embed(th.as_tensor(np.stack([first, second])))
+        first, second = th.zeros(n_rows, dtype=th.long), th.ones(n_rows, dtype=th.long)
+        return critic(embeddings, obs_1=obs_t, obs_2=obs_t, embedding_index_1=first, embedding_index_2=second)
 
 
 @pytest.mark.parametrize("name", sorted(CONFIGS))

@@ -120,24 +120,61 @@ def test_warm_up_resumes_after_save_load(tmp_path):
     assert float(loaded.policy.obs_normalizer.running_count) == 600
 
 
-def test_models_saved_before_the_options_load_as_they_trained(tmp_path):
-    old_options = dict(normalize_obs=False, warmup_episodes=0)
-    model = PCAC("MlpPolicy", "Pendulum-v1", **old_options, **TINY, **PROBES, seed=0).learn(200)
-    model.save(tmp_path / "model.zip")
-    # The same zip without the attributes that did not exist then
-    with zipfile.ZipFile(tmp_path / "model.zip") as archive:
+def as_saved_by_0_1_0(path, destination, embedding_kwargs_dropped=()):
+    """
+    Rewrite a zip as sb3-pcvf 0.1.0 saved it: without the attributes that did not exist then.
+
+    :param path: A zip saved now
+    :param destination: Where to write the older zip
+    :param embedding_kwargs_dropped: Options of ``embedding_kwargs`` that did not exist then
+    """
+    with zipfile.ZipFile(path) as archive:
         files = {name: archive.read(name) for name in archive.namelist()}
     data = json.loads(files["data"])
     for name in ("normalize_obs", "warmup_episodes", "_warmup_episodes_done", "_algorithm_name"):
         del data[name]
+    for name in embedding_kwargs_dropped:
+        del data["embedding_kwargs"][name]
     files["data"] = json.dumps(data).encode()
-    with zipfile.ZipFile(tmp_path / "old.zip", "w") as archive:
+    with zipfile.ZipFile(destination, "w") as archive:
         for name, content in files.items():
             archive.writestr(name, content)
+
+
+def test_models_saved_before_the_options_load_as_they_trained(tmp_path):
+    old_options = dict(normalize_obs=False, warmup_episodes=0)
+    model = PCAC("MlpPolicy", "Pendulum-v1", **old_options, **TINY, **PROBES, seed=0).learn(200)
+    model.save(tmp_path / "model.zip")
+    as_saved_by_0_1_0(tmp_path / "model.zip", tmp_path / "old.zip")
     loaded = PCAC.load(tmp_path / "old.zip")
     assert loaded.normalize_obs is False and loaded.policy.obs_normalizer is None
     obs = np.stack([model.observation_space.sample() for _ in range(4)])
     np.testing.assert_array_equal(loaded.predict(obs)[0], model.predict(obs)[0])
+
+
+def test_neuron_models_of_0_1_0_load_without_the_output_translation(tmp_path):
+    # 0.1.0 built the neuron embedding without a translation after the output layer
+    embedding_kwargs = dict(embedding_dim=8, output_translation=False)
+    model = PCAC(
+        "MlpPolicy",
+        "Pendulum-v1",
+        embedding="neuron",
+        embedding_kwargs=embedding_kwargs,
+        normalize_obs=False,
+        warmup_episodes=0,
+        **TINY,
+        seed=0,
+    ).learn(200)
+    model.save(tmp_path / "model.zip")
+    as_saved_by_0_1_0(tmp_path / "model.zip", tmp_path / "old.zip", embedding_kwargs_dropped=("output_translation",))
+    loaded = PCAC.load(tmp_path / "old.zip")
+    assert loaded.policy.critic.embedding.output_translation is False
+    params = model.policy.actor_params().detach()
+    th.testing.assert_close(loaded.policy.critic.embed(params), model.policy.critic.embed(params))
+    # A neuron model saved now keeps the translation it was built with
+    current = PCAC("MlpPolicy", "Pendulum-v1", embedding="neuron", embedding_kwargs=dict(embedding_dim=8), **TINY, seed=0)
+    current.save(tmp_path / "current.zip")
+    assert PCAC.load(tmp_path / "current.zip").policy.critic.embedding.output_translation is True
 
 
 @pytest.mark.parametrize(

@@ -120,7 +120,7 @@ def test_nstep_targets_by_hand(terminal):
     critic = model.policy.critic_target  # the default keeps a target critic
     with th.no_grad():
         params = th.as_tensor(model.replay_buffer.bank.get(model.replay_buffer.policy_ids[:3]))
-        next_values = critic(critic.embedding(params), obs=th.tensor([[2.0], [4.0], [5.0]]))
+        next_values = critic(critic.embed(params), obs=th.tensor([[2.0], [4.0], [5.0]]))
     expected = th.tensor([2.0, 5.0, 5.0]) + th.tensor([gamma**2, gamma**2, last_discount]) * next_values
     th.testing.assert_close(model.td_targets(batch), expected)
 
@@ -214,9 +214,12 @@ def test_symmetric_comparing_critic_is_antisymmetric(value_input, symmetric):
         obs = th.randn(2, n_pairs, 3, generator=generator) if value_input == "state" else None
         forward_inputs = {} if obs is None else dict(obs_1=obs[0], obs_2=obs[1])
         reverse_inputs = {} if obs is None else dict(obs_1=obs[1], obs_2=obs[0])
+        rows = th.arange(n_pairs)
+        indices = dict(embedding_index_1=rows, embedding_index_2=n_pairs + rows)
+        swapped = dict(embedding_index_1=n_pairs + rows, embedding_index_2=rows)
         with th.no_grad():
-            forward = critic(embeddings[0], embeddings[1], **forward_inputs)
-            reverse = critic(embeddings[1], embeddings[0], **reverse_inputs)
+            forward = critic(th.cat([embeddings[0], embeddings[1]]), **forward_inputs, **indices)
+            reverse = critic(th.cat([embeddings[0], embeddings[1]]), **reverse_inputs, **swapped)
         if symmetric:
             assert th.equal(forward, -reverse)
             th.testing.assert_close(th.sigmoid(forward), 1.0 - th.sigmoid(reverse), rtol=0.0, atol=1e-6)
@@ -233,16 +236,19 @@ def test_comparing_actor_meets_replay_policies_on_their_own_states(value_input):
     critic = model.critic
     calls = []
 
-    def recording_forward(embeddings_1, embeddings_2, obs_1=None, obs_2=None):
-        calls.append((embeddings_1, embeddings_2, obs_1, obs_2))
-        return type(critic).forward(critic, embeddings_1, embeddings_2, obs_1, obs_2)
+    def recording_forward(embeddings, obs_1=None, obs_2=None, embedding_index_1=None, embedding_index_2=None):
+        calls.append((embeddings[embedding_index_1], embeddings[embedding_index_2], obs_1, obs_2))
+        return type(critic).forward(critic, embeddings, obs_1, obs_2, embedding_index_1, embedding_index_2)
 
     critic.forward = recording_forward
     logits = model._actor_logits()
     assert logits.shape == (2, 6)
-    embeddings_1, _, obs_1, obs_2 = calls[0]
-    actor_embeddings = critic.embedding(model.policy.actor_params())
+    embeddings_1, embeddings_2, obs_1, obs_2 = calls[0]
+    actor_embeddings = critic.embed(model.policy.actor_params())
     th.testing.assert_close(embeddings_1, actor_embeddings.repeat_interleave(6, dim=0))
+    # Each actor meets the same replay rows, the second members of every pair
+    th.testing.assert_close(embeddings_2[:6], embeddings_2[6:])
+    assert not th.allclose(embeddings_2[:6], actor_embeddings[:1].expand(6, -1))
     if value_input == "state":
         th.testing.assert_close(obs_1, obs_2)
     else:

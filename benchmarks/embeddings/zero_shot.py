@@ -64,7 +64,7 @@ def critic_value(model: Any, params: th.Tensor) -> th.Tensor:
     :param params: Policy parameter vectors ``(B, P)``
     :return: The critic's values ``(B,)`` (differentiable in ``params``)
     """
-    return model.critic(model.critic.embedding(params))
+    return model.critic(model.critic.embed(params))
 
 
 def ascend(

@@ -32,12 +32,26 @@ from sb3_pcvf.common.cpu import configure_cpu_for_training
 from sb3_pcvf.common.exploration import NoiseStd, ParameterExplorer, check_exploration_options
 from sb3_pcvf.common.policies import FlatActor, PCVFPolicy
 from sb3_pcvf.common.save_util import atomic_write, check_saved_class
+from sb3_pcvf.common.validation import check_choice, check_non_negative, check_positive
 
 SelfBasePCVF = TypeVar("SelfBasePCVF", bound="BasePCVF")
 
 REPLAY_SAMPLINGS = ("uniform", "recency")
 # Options added after models were first saved, with the value that reproduces the older behaviour
 OPTIONS_ADDED_SINCE = {"normalize_obs": False, "warmup_episodes": 0, "_warmup_episodes_done": 0}
+
+
+def options_of_older_save(data: dict[str, Any]) -> dict[str, Any]:
+    """
+    :param data: The attributes of a saved model
+    :return: The options that rebuild it as it was trained, where it was saved before they existed: those of
+        ``OPTIONS_ADDED_SINCE`` it lacks, and for a neuron embedding saved by 0.1.0 (no ``normalize_obs``), no
+        translation after the output layer (``output_translation=False``) unless its ``embedding_kwargs`` say
+    """
+    options = {name: value for name, value in OPTIONS_ADDED_SINCE.items() if name not in data}
+    if "normalize_obs" not in data and data.get("embedding") == "neuron":
+        options["embedding_kwargs"] = {"output_translation": False, **(data.get("embedding_kwargs") or {})}
+    return options
 
 
 class Rollout(NamedTuple):
@@ -81,15 +95,6 @@ class _EnvRollout:
         self.obs: list[np.ndarray] = []
         self.actions: list[np.ndarray] = []
         self.rewards: list[float] = []
-
-
-def check_positive(name: str, value: Union[int, float]) -> None:
-    """
-    :param name: Option name, for the error message
-    :param value: Its value
-    """
-    if value <= 0:
-        raise ValueError(f"{name} must be > 0, got {value!r}")
 
 
 class BasePCVF(BaseAlgorithm):
@@ -192,12 +197,10 @@ class BasePCVF(BaseAlgorithm):
                 f"normalize_obs needs warmup_episodes >= 1 (its statistics come from the warm-up), got {warmup_episodes!r}"
             )
         for name, value in dict(critic_steps=critic_steps, actor_steps=actor_steps, warmup_episodes=warmup_episodes).items():
-            if value < 0:
-                raise ValueError(f"{name} must be >= 0, got {value!r}")
+            check_non_negative(name, value)
         if not 0.0 <= gamma <= 1.0:
             raise ValueError(f"gamma must be in [0, 1], got {gamma!r}")
-        if replay_sampling not in REPLAY_SAMPLINGS:
-            raise ValueError(f"replay_sampling must be one of {REPLAY_SAMPLINGS}, got {replay_sampling!r}")
+        check_choice("replay_sampling", replay_sampling, REPLAY_SAMPLINGS)
         check_exploration_options(noise_std, epsilon, random_policy_prob)
         super().__init__(
             policy,
@@ -506,9 +509,8 @@ class BasePCVF(BaseAlgorithm):
         :return: The loaded model
         """
         data = check_saved_class(path, cls, cls._loadable_class_names())
-        for name, value in OPTIONS_ADDED_SINCE.items():
-            if data is not None and name not in data:
-                # A model saved before the option existed trained without it
+        if data is not None:
+            for name, value in options_of_older_save(data).items():
                 kwargs.setdefault(name, value)
         try:
             model = super().load(path, env, device, custom_objects, print_system_info, force_reset, **kwargs)

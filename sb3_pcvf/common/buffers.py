@@ -6,6 +6,7 @@ import numpy as np
 import torch as th
 
 from sb3_pcvf.common.policy_bank import PolicyBank
+from sb3_pcvf.common.validation import check_positive
 
 FieldSpec = dict[str, tuple[tuple[int, ...], Any]]
 
@@ -50,8 +51,7 @@ class PolicyReplayBuffer:
         device: Union[th.device, str] = "cpu",
         recency_exponent: Optional[float] = None,
     ) -> None:
-        if buffer_size <= 0:
-            raise ValueError(f"buffer_size must be > 0, got {buffer_size}")
+        check_positive("buffer_size", buffer_size)
         self.buffer_size = buffer_size
         self.fields = {name: (tuple(shape), np.dtype(dtype)) for name, (shape, dtype) in fields.items()}
         self.device = th.device(device)

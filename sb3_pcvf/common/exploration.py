@@ -6,16 +6,7 @@ from typing import NamedTuple, Union
 import torch as th
 
 from sb3_pcvf.common.functional_policy import FunctionalPolicy
-
-
-def check_probability(name: str, value: float) -> None:
-    """
-    :param name: Option name, for the error message
-    :param value: Its value
-    """
-    if not 0.0 <= value <= 1.0:
-        raise ValueError(f"{name} must be a probability in [0, 1], got {value!r}")
-
+from sb3_pcvf.common.validation import check_probability
 
 NoiseStd = Union[float, tuple[float, float]]
 

@@ -8,9 +8,10 @@ from stable_baselines3.common.policies import BasePolicy
 from stable_baselines3.common.type_aliases import PyTorchObs, Schedule
 from torch import nn
 
-from sb3_pcvf.common.critics import PolicyConditionedCritic
+from sb3_pcvf.common.critics import PolicyConditionedCritic, PolicyCritic
 from sb3_pcvf.common.functional_policy import FunctionalPolicy
 from sb3_pcvf.common.normalization import ObservationNormalizer
+from sb3_pcvf.common.validation import check_choice
 from sb3_pcvf.embeddings import PolicyEmbedding, make_embedding
 
 VALUE_INPUTS = ("state", "start_state", "state_action")
@@ -86,8 +87,7 @@ class PCVFPolicy(BasePolicy):
         net_arch = dict(pi=[64], vf=[512, 512, 512]) if net_arch is None else net_arch
         if set(net_arch) != {"pi", "vf"}:
             raise ValueError(f"net_arch must be a dict with keys 'pi' and 'vf', got {net_arch!r}")
-        if value_input not in VALUE_INPUTS:
-            raise ValueError(f"value_input must be one of {VALUE_INPUTS}, got {value_input!r}")
+        check_choice("value_input", value_input, VALUE_INPUTS)
         self.net_arch = net_arch
         self.value_input = value_input
         self.embedding_name = embedding
@@ -110,7 +110,7 @@ class PCVFPolicy(BasePolicy):
         self.register_buffer("active_actor", th.zeros((), dtype=th.long))
         self.obs_normalizer = ObservationNormalizer(self.functional_policy.obs_dim) if self.normalize_obs else None
 
-    def make_critic(self, embedding: PolicyEmbedding) -> nn.Module:
+    def make_critic(self, embedding: PolicyEmbedding) -> PolicyCritic:
         """
         :param embedding: The policy embedding, owned by the critic
         :return: The critic

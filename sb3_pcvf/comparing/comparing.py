@@ -9,8 +9,10 @@ from stable_baselines3.common.policies import BasePolicy
 from stable_baselines3.common.type_aliases import GymEnv, Schedule
 from stable_baselines3.common.utils import LinearSchedule
 
+from sb3_pcvf.common.critics import PairCritic
 from sb3_pcvf.common.exploration import NoiseStd
-from sb3_pcvf.comparing.policies import ComparingPolicy, PairCritic
+from sb3_pcvf.common.validation import check_choice
+from sb3_pcvf.comparing.policies import ComparingPolicy
 from sb3_pcvf.pcac import PCAC
 
 COMPARING_VALUE_INPUTS = ("state", "start_state")
@@ -46,7 +48,7 @@ class ComparingPCAC(PCAC):
 
     The replay buffer holds the rows of State PCAC (``value_input="state"``, Algorithm 3: every state
     with its discounted return-to-go) or Start State PCAC (``"start_state"``, Algorithm 6: one return
-    per episode). The critic is a :class:`~sb3_pcvf.comparing.policies.PairCritic`: given two
+    per episode). The critic is a :class:`~sb3_pcvf.common.critics.PairCritic`: given two
     (state, embedding) pairs, or two embeddings, it outputs the logit of the probability that the
     first earned more. Critic step: a batch of ``batch_size`` rows is split in half into pairs,
     labelled by :func:`comparison_targets`, and fitted by binary cross-entropy. Actor step: ``batch_size``
@@ -146,8 +148,7 @@ class ComparingPCAC(PCAC):
     ) -> None:
         if margin < 0:
             raise ValueError(f"margin must be >= 0, got {margin!r}")
-        if actor_loss not in ACTOR_LOSSES:
-            raise ValueError(f"actor_loss must be one of {ACTOR_LOSSES}, got {actor_loss!r}")
+        check_choice("actor_loss", actor_loss, ACTOR_LOSSES)
         if batch_size < 2:
             raise ValueError(f"batch_size must be >= 2 (a critic batch is split into pairs), got {batch_size!r}")
         self.symmetric = symmetric
@@ -196,11 +197,15 @@ class ComparingPCAC(PCAC):
         losses = []
         for _ in range(self.critic_steps):
             batch = self.replay_buffer.sample(self.batch_size)
-            embeddings = critic.embedding(batch.policy_params)[batch.policy_index]
             inputs: dict[str, th.Tensor] = {}
             if self.value_input == "state":
                 inputs = dict(obs_1=batch.data["obs"][first], obs_2=batch.data["obs"][second])
-            logits = critic(embeddings[first], embeddings[second], **inputs)
+            logits = critic(
+                critic.embed(batch.policy_params),
+                embedding_index_1=batch.policy_index[first],
+                embedding_index_2=batch.policy_index[second],
+                **inputs,
+            )
             returns = batch.data["target"]
             targets = comparison_targets(returns[first], returns[second], self.margin)
             loss = F.binary_cross_entropy_with_logits(logits, targets)
@@ -217,14 +222,17 @@ class ComparingPCAC(PCAC):
         critic: PairCritic = self.policy.critic
         batch = self.replay_buffer.sample(self.batch_size)
         with th.no_grad():
-            others = critic.embedding(batch.policy_params)[batch.policy_index]
-        actors = critic.embedding(self.policy.actor_params())
-        n_rows = len(others)
+            others = critic.embed(batch.policy_params)
+        # The actors' embeddings first, then the replay policies'; every actor meets every row
+        embeddings = th.cat([critic.embed(self.policy.actor_params()), others])
+        n_rows = len(batch.policy_index)
+        actor_index = th.arange(self.n_actors, device=self.device).repeat_interleave(n_rows)
+        other_index = (self.n_actors + batch.policy_index).repeat(self.n_actors)
         inputs: dict[str, th.Tensor] = {}
         if self.value_input == "state":
             obs = batch.data["obs"].repeat(self.n_actors, 1)
             inputs = dict(obs_1=obs, obs_2=obs)
-        logits = critic(actors.repeat_interleave(n_rows, dim=0), others.repeat(self.n_actors, 1), **inputs)
+        logits = critic(embeddings, embedding_index_1=actor_index, embedding_index_2=other_index, **inputs)
         return logits.reshape(self.n_actors, n_rows)
 
     def _train_actor(self) -> None:

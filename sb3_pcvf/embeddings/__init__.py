@@ -4,6 +4,7 @@ import inspect
 from typing import Any, Optional
 
 from sb3_pcvf.common.functional_policy import FunctionalPolicy
+from sb3_pcvf.common.validation import check_choice
 from sb3_pcvf.embeddings.base import PolicyEmbedding
 from sb3_pcvf.embeddings.fingerprint import FingerprintEmbedding, RandomProbesEmbedding
 from sb3_pcvf.embeddings.flat import FlatEmbedding, LinearEmbedding
@@ -33,8 +34,7 @@ def check_embedding(name: str, embedding_kwargs: Optional[dict[str, Any]]) -> No
     :param name: Embedding name
     :param embedding_kwargs: Its options
     """
-    if name not in EMBEDDINGS:
-        raise ValueError(f"embedding must be one of {sorted(EMBEDDINGS)}, got {name!r}")
+    check_choice("embedding", name, sorted(EMBEDDINGS))
     unknown = set(embedding_kwargs or {}) - set(embedding_options(name))
     if unknown:
         raise ValueError(

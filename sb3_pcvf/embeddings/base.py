@@ -29,12 +29,3 @@ class PolicyEmbedding(nn.Module):
         :return: Embeddings ``(B, embedding_size)``
         """
         raise NotImplementedError
-
-
-def check_positive(name: str, value: int) -> None:
-    """
-    :param name: Option name, for the error message
-    :param value: Its value
-    """
-    if not isinstance(value, int) or value <= 0:
-        raise ValueError(f"{name} must be a positive integer, got {value!r}")

@@ -4,7 +4,8 @@ import torch as th
 from torch import nn
 
 from sb3_pcvf.common.functional_policy import FunctionalPolicy
-from sb3_pcvf.embeddings.base import PolicyEmbedding, check_positive
+from sb3_pcvf.common.validation import check_choice, check_positive
+from sb3_pcvf.embeddings.base import PolicyEmbedding
 
 PROBE_INITS = ("normal", "uniform")
 
@@ -29,9 +30,8 @@ class FingerprintEmbedding(PolicyEmbedding):
         learn_probes: bool = True,
     ) -> None:
         super().__init__(policy)
-        check_positive("n_probes", n_probes)
-        if probe_init not in PROBE_INITS:
-            raise ValueError(f"probe_init must be one of {PROBE_INITS}, got {probe_init!r}")
+        check_positive("n_probes", n_probes, integer=True)
+        check_choice("probe_init", probe_init, PROBE_INITS)
         probes = th.randn(n_probes, policy.obs_dim) if probe_init == "normal" else th.rand(n_probes, policy.obs_dim) * 2 - 1
         if learn_probes:
             self.probes = nn.Parameter(probes)

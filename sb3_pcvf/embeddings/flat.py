@@ -4,7 +4,8 @@ import torch as th
 from torch import nn
 
 from sb3_pcvf.common.functional_policy import FunctionalPolicy
-from sb3_pcvf.embeddings.base import PolicyEmbedding, check_positive
+from sb3_pcvf.common.validation import check_positive
+from sb3_pcvf.embeddings.base import PolicyEmbedding
 
 
 class FlatEmbedding(PolicyEmbedding):
@@ -33,7 +34,7 @@ class LinearEmbedding(PolicyEmbedding):
 
     def __init__(self, policy: FunctionalPolicy, embedding_dim: int = 128) -> None:
         super().__init__(policy)
-        check_positive("embedding_dim", embedding_dim)
+        check_positive("embedding_dim", embedding_dim, integer=True)
         self.projection = nn.Linear(policy.n_params, embedding_dim)
 
     @property

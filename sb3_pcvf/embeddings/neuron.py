@@ -4,7 +4,8 @@ import torch as th
 from torch import nn
 
 from sb3_pcvf.common.functional_policy import FunctionalPolicy
-from sb3_pcvf.embeddings.base import PolicyEmbedding, check_positive
+from sb3_pcvf.common.validation import check_choice, check_positive
+from sb3_pcvf.embeddings.base import PolicyEmbedding
 
 INPUT_INITS = ("xavier", "normal")
 
@@ -25,17 +26,15 @@ class NeuronEmbedding(PolicyEmbedding):
         initialisation of the input neuron vectors
     :param output_translation: Translate the output neurons' vectors too (the thesis). ``False``: no
         translation after the last layer, so that the output vectors stay linear in the last hidden
-        ones (how sb3-pcvf 0.1.0 built it: load its saved models with
-        ``custom_objects={"embedding_kwargs": {..., "output_translation": False}}``)
+        ones (how sb3-pcvf 0.1.0 built it; ``load`` rebuilds the models it saved that way)
     """
 
     def __init__(
         self, policy: FunctionalPolicy, embedding_dim: int = 512, input_init: str = "xavier", output_translation: bool = True
     ) -> None:
         super().__init__(policy)
-        check_positive("embedding_dim", embedding_dim)
-        if input_init not in INPUT_INITS:
-            raise ValueError(f"input_init must be one of {INPUT_INITS}, got {input_init!r}")
+        check_positive("embedding_dim", embedding_dim, integer=True)
+        check_choice("input_init", input_init, INPUT_INITS)
         self.embedding_dim = embedding_dim
         self.output_translation = output_translation
         self.input_embeddings = nn.Parameter(th.empty(policy.obs_dim, embedding_dim))

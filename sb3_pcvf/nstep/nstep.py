@@ -6,9 +6,10 @@ import numpy as np
 import torch as th
 from stable_baselines3.common.type_aliases import GymEnv, Schedule
 
-from sb3_pcvf.common.base_class import Rollout, check_positive
+from sb3_pcvf.common.base_class import Rollout
 from sb3_pcvf.common.exploration import NoiseStd
 from sb3_pcvf.common.returns import discounted_returns_to_go
+from sb3_pcvf.common.validation import check_positive
 from sb3_pcvf.pcac.bootstrapped import BootstrappedPCAC
 from sb3_pcvf.pcac.pcac import DEFAULT_LEARNING_RATE
 from sb3_pcvf.pcac.policies import BootstrappedPolicy

@@ -111,7 +111,7 @@ class BootstrappedPCAC(PCAC):
         """
         critic = self.policy.critic if self.policy.critic_target is None else self.policy.critic_target
         with th.no_grad():
-            embeddings = critic.embedding(batch.policy_params)
+            embeddings = critic.embed(batch.policy_params)
             next_values = critic(embeddings, embedding_index=batch.policy_index, **self._next_critic_inputs(batch))
         return batch.data["partial_return"] + batch.data["discount"] * next_values
 

@@ -15,6 +15,7 @@ from sb3_pcvf.common.buffers import FieldSpec, PolicyBatch
 from sb3_pcvf.common.exploration import NoiseStd
 from sb3_pcvf.common.policies import VALUE_INPUTS, PCVFPolicy
 from sb3_pcvf.common.returns import discounted_returns_to_go
+from sb3_pcvf.common.validation import check_choice
 from sb3_pcvf.embeddings import check_embedding
 
 # The actor's default learning rate: decayed linearly from 1e-3 to 0 over the learn() budget
@@ -116,8 +117,7 @@ class PCAC(BasePCVF):
         device: Union[th.device, str] = "auto",
         _init_setup_model: bool = True,
     ) -> None:
-        if value_input not in self.value_inputs:
-            raise ValueError(f"value_input must be one of {self.value_inputs}, got {value_input!r}")
+        check_choice("value_input", value_input, self.value_inputs)
         check_embedding(embedding, embedding_kwargs)
         self.value_input = value_input
         self.embedding = embedding
@@ -200,7 +200,7 @@ class PCAC(BasePCVF):
         losses = []
         for _ in range(self.critic_steps):
             batch = self.replay_buffer.sample(self.batch_size)
-            embeddings = critic.embedding(batch.policy_params)
+            embeddings = critic.embed(batch.policy_params)
             values = critic(embeddings, embedding_index=batch.policy_index, **self._critic_inputs(batch.data))
             loss = F.mse_loss(values, self._critic_targets(batch))
             self._critic_gradient_step(loss)
@@ -235,7 +235,7 @@ class PCAC(BasePCVF):
             ``(n_actors, 1)`` for the start-state critic; differentiable in the actors' parameters
         """
         params = self.policy.actor_params()
-        embeddings = self.policy.critic.embedding(params)
+        embeddings = self.policy.critic.embed(params)
         if self.value_input == "start_state":
             return self.policy.critic(embeddings)[:, None]
         obs = self.replay_buffer.sample_data(self.batch_size, ("obs",))["obs"]

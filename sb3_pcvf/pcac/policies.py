@@ -3,8 +3,8 @@
 from typing import Any, Optional
 
 from stable_baselines3.common.type_aliases import Schedule
-from torch import nn
 
+from sb3_pcvf.common.critics import PolicyCritic
 from sb3_pcvf.common.policies import PCVFPolicy
 from sb3_pcvf.embeddings import make_embedding
 
@@ -27,7 +27,7 @@ class BootstrappedPolicy(PCVFPolicy):
 
     def _build(self, lr_schedule: Schedule) -> None:
         super()._build(lr_schedule)
-        self.critic_target: Optional[nn.Module] = None
+        self.critic_target: Optional[PolicyCritic] = None
         if self.target_critic:
             embedding = make_embedding(self.embedding_name, self.functional_policy, self.embedding_kwargs)
             critic_target = self.make_critic(embedding)
