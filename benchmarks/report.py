@@ -3,17 +3,23 @@ Write ``benchmarks/RESULTS.md`` from the committed CSVs of :mod:`benchmarks.run`
 shipped defaults on the test seeds with the time to threshold, then per env a table of the development
 runs (final evaluation, mean +/- std over seeds, IQM with a 95% stratified-bootstrap interval by
 ``rliable``, env steps, training time), the thesis's and rl-zoo3's published figures beside ours, and
-learning curves (mean +/- std over seeds) against env steps and against wall-clock as PNG. The ablations,
-critic diagnostics and final-policy re-evaluations go to ``benchmarks/RESULTS_ablations.md``;
-``benchmarks/RESULTS_embeddings.md`` is linked. Nothing else is written (the README is not generated)::
+learning curves (mean +/- std over seeds) against env steps and against wall-clock as PNG. The ablations
+(each with the ``description`` of its suite file, ``benchmarks/suites/<suite>.yml``), critic diagnostics and
+final-policy re-evaluations go to ``benchmarks/RESULTS_ablations.md``; ``benchmarks/RESULTS_embeddings.md`` is
+linked. The pages' structure and prose are the ``string.Template`` files of ``benchmarks/templates/``, whose
+``$placeholders`` this module fills with the tables, plots and figures. The documentation pages that quote results
+(``docs/guide/ablations.rst``) are written from ``benchmarks/templates/docs/``, every figure in them named by its run
+and filled in by :mod:`benchmarks.figures`. Nothing else is written (the README is not generated)::
 
-    python -m benchmarks.report [--results benchmarks/results] [--output benchmarks/RESULTS.md]
+    python -m benchmarks.report [--results benchmarks/results] [--output benchmarks/RESULTS.md] [--docs docs/guide]
 """
 
 import argparse
 import datetime
 import os
+import re
 from pathlib import Path
+from string import Template
 from typing import Optional
 
 import matplotlib
@@ -25,8 +31,11 @@ import pandas as pd  # noqa: E402
 from arch.bootstrap import IIDBootstrap  # noqa: E402
 from rliable import metrics  # noqa: E402
 
+from benchmarks import figures  # noqa: E402
 from benchmarks.suites import (  # noqa: E402
     ABLATIONS,
+    DESCRIPTIONS,
+    FOLDER,
     HALFCHEETAH,
     PCVF_KEYS,
     PENDULUM,
@@ -41,6 +50,10 @@ BENCHMARKS = Path(__file__).parent
 RESULTS = BENCHMARKS / "results"
 OUTPUT = BENCHMARKS / "RESULTS.md"
 EMBEDDINGS = BENCHMARKS / "RESULTS_embeddings.md"
+TEMPLATES = BENCHMARKS / "templates"
+# The documentation pages whose figures come from the results, written from templates/docs/
+DOCS = BENCHMARKS.parent / "docs" / "guide"
+DOCS_PAGES = ("ablations.rst",)
 # Written beside the main page
 ABLATIONS_PAGE = "RESULTS_ablations.md"
 BOOTSTRAP_REPS = 2000
@@ -63,112 +76,28 @@ def load_published(path: Path = REFERENCE_FIGURES) -> dict[tuple[str, str], str]
 
 
 PUBLISHED = load_published()
-# What the thesis reports for each ablation (read off its plots: thesis 5.1, 5.3)
-ABLATION_PUBLISHED = {
-    "defaults-pendulum": "Not in the thesis: candidates for working defaults, on the development seeds only (0-4), "
-    "each with its hypothesis in `benchmarks/suites.py` (`DEFAULT_CANDIDATES`): observation statistics of 10 warm-up "
-    "episodes frozen inside the algorithm (`normalize_obs`, `warmup_episodes`) and standardised Monte Carlo targets, "
-    "then a tenfold actor learning rate, its linear decay, and the critic's decay too; and the best Comparing variant "
-    "of the ablations with the frozen statistics against VecNormalize's running ones. Not headline figures: those come "
-    "from fresh test seeds once the defaults are frozen.",
-    "ablation-nstep": "Thesis Fig. 13 (Pendulum-v0, 100 runs): n = 50 and n = 100 learn faster than State PCAC, "
-    "n = 25 (8 policies per rollout) gains nothing or loses. Here n = 50, the thesis's setting (Table 6), is the "
-    "`nstep_pcac` run of the Pendulum-v1 table.",
-    "ablation-actors": "Thesis Fig. 15 (Pendulum-v0): returns rise and their spread shrinks with the number of actors, "
-    "8-16 actors about -200 (best actor); Fig. 16: the mean over actors does not improve. Here on the best comparing "
-    "variant at 2M steps (`cmp_ss_pcac-norm_obs-lin_lr_both-2M`, see `ablation-comparing-2M`; State PCAC at the "
-    "thesis's settings does not learn by 1M here) with 1, 2, 4, 8 and 16 actors sharing its critic, every actor updated "
-    "at each actor step; the final eval is the best actor's on the same 10 episodes (as in the thesis, biased upward), "
-    "beside the mean over actors.",
-    "ablation-pcac": "Not in the thesis: State PCAC at the thesis's settings (`pcac`) against one change each "
-    "(`benchmarks/suites.py`, `PCAC_CHANGES`): `normalized` (observations standardised by VecNormalize for policy "
-    "and critic, Monte Carlo targets by running statistics, as the thesis's published code does), `time_feature` (sb3-contrib's TimeFeatureWrapper tells policy and "
-    "critic the time left, so Monte Carlo targets of late states are no longer truncated without notice), `recency` "
-    "(policies sampled with weight (1/age)^1.1, Faccio et al. 2022), `noise_range` (parameter-noise scale drawn "
-    "log-uniformly from [0.01, 0.3] per exploration policy instead of 0.1, so the critic also sees the actor's own "
-    "neighbourhood), `combined` (time_feature, recency and noise_range together), and `exploration` (the exploration "
-    "of the Comparing variants, Table 6: noise 0.2, the unperturbed actor with probability 0.1 (epsilon, thesis 3.3: "
-    "against the critic's overestimation of the actor) and a fresh network with probability 0.1); `normalized-2M` is "
-    "`normalized` at 2M steps, the budget of the State PCAC target, and `normalized-lin_lr-2M` the same with the "
-    "actor's learning rate decayed linearly from 1e-4 to 0 (as `cmp_ss_pcac-lin_lr-2M`). A variant without a row "
-    "below was not run.",
-    "ablation-comparing": "Proposed in thesis 5.2, not run there: Comparing Start State PCAC at the thesis's settings "
-    "(`cmp_ss_pcac`, Table 6) against one change each (`benchmarks/suites.py`, `COMPARING_CHANGES`): `symmetric` "
-    "(an antisymmetric pair critic, f(a, b) = 1 - f(b, a) by construction), `margin` (equation 14: a win needs a lead "
-    "of more than 10 in discounted start-state return, else the target is 0), `bce` (the actor minimises the "
-    "cross-entropy of winning instead of maximising the logit) and `noise_range` (parameter-noise scale drawn "
-    "log-uniformly from [0.01, 0.3] per exploration policy instead of 0.2). A variant without a row below was not run.",
-    "ablation-comparing-2M": "Not in the thesis: Comparing Start State PCAC at 2M steps (`cmp_ss_pcac-2M`, Table 6) "
-    "against the same with the actor's learning rate decayed linearly from 1e-4 to 0 over the budget (`lin_lr`, "
-    "the zoo's `lin_1e-4` schedule; the critic's stays constant), to settle the late swings of the returns, and "
-    "with that decay and the margin of 10 (`margin-lin_lr`, the best single change of `ablation-comparing`), and "
-    "with that decay and observations standardised by VecNormalize for policy and critic (`norm_obs-lin_lr`, the "
-    "observation half of State PCAC's `normalized`), and with the critic's learning rate (embedding included) "
-    "decayed linearly from 1e-3 to 0 as well (`lin_lr_both`), and with both decays and the observation "
-    "standardisation (`norm_obs-lin_lr_both`), and that with a two-layer actor of 64-64 units instead of the "
-    "thesis's 64 (`norm_obs-lin_lr_both-actor64x64`, toward faster swing-ups from the bottom), and that at half the "
-    "actor's learning rate, decayed linearly from 5e-5 (`norm_obs-lin_lr_both-actor64x64-lr5e-5`), and "
-    "`norm_obs-lin_lr_both` with undiscounted start-state returns (`norm_obs-lin_lr_both-gamma1`, gamma 1 instead of "
-    "0.99: over Pendulum's fixed 200 steps the compared return is then the evaluated one), and `norm_obs-lin_lr_both` "
-    "with four actors sharing the critic (`norm_obs-lin_lr_both-actors4`, thesis 5.3; its final eval is the best "
-    "actor's, chosen on the same 10 episodes as the thesis does, so it is biased upward: the 100-episode figures of "
-    "its final policies below use the actor the model picks itself, the best mean return of its actors' last "
-    "exploration episodes). A variant without a row below was not run.",
-    "ablation-halfcheetah": "Not in the thesis, which notes the weakness of the Start State variants on HalfCheetah "
-    '(chapter 3.2, "if the HalfCheetah lies on its back"): Comparing Start State PCAC at the thesis\'s settings '
-    "(`cmp_ss_pcac`, Table 6, the run of the HalfCheetah-v5 table) against training rollouts of the full 1000 steps "
-    "instead of 300 with undiscounted start-state returns, so that the compared return is the evaluated one, and "
-    "critic and actor steps per rollout scaled by 1000 / 300 to keep the updates per env step "
-    "(`episodes1000-gamma1`), and against observations standardised by VecNormalize for policy and critic "
-    "(`norm_obs`), and that with four actors sharing the critic (`norm_obs-actors4`, thesis 5.3; its final eval is "
-    "the best actor's on the same 10 episodes, biased upward), and `norm_obs` with parameter-noise scales drawn "
-    "log-uniformly from [0.01, 0.1] per exploration policy instead of 0.1 (`norm_obs-noise_range`: 0.1 is twice the "
-    "spread of the actor's initial hidden weights, so the critic saw no policy near the actor), and `norm_obs` with "
-    "the actor's learning rate 1e-4 (the Pendulum variants') instead of 3e-5 (`norm_obs-lr1e-4`), and `norm_obs` with "
-    "undiscounted start-state returns of the same 300-step rollouts (`norm_obs-gamma1`: at gamma 0.99 step 100 weighs "
-    "0.37 and step 200 0.13, the evaluation weighs all 1000 steps alike), and `norm_obs` with eight actors sharing the "
-    "critic (`norm_obs-actors8`, biased upward as `norm_obs-actors4`), and `norm_obs` with parameter noise 0.2 instead "
-    "of 0.1 (`norm_obs-noise0.2`: standardised inputs shrink what the same weight noise changes), and `norm_obs` "
-    "with 32 critic steps per rollout instead of 16 (`norm_obs-critic32`, the actor's 5 unchanged), and `norm_obs` "
-    "with both learning rates decayed linearly to 0 from Table 6's 3e-5 (actor) and 2e-4 (critic) "
-    "(`norm_obs-lin_lr_both`, the decays that steadied Pendulum), and `norm_obs` with a buffer of the last 200 "
-    "policies instead of 1000 (`norm_obs-buffer200`: over 1000 rollouts the actor drifts further than the parameter "
-    "noise, over 200 it stays within it, so that the compared policies are perturbations of the actor), and "
-    "`norm_obs` with the last 3000 policies (`norm_obs-buffer3000`: if the older policies steady the ranking, more of "
-    "them should steady it further), and `norm_obs` with the margin of thesis equation 14 (`norm_obs-margin5`: a "
-    "win needs a lead of more than 5.0 in discounted start-state return, the share of HalfCheetah's span of returns "
-    "that the Pendulum ablation's 10.0 is of Pendulum's), and `norm_obs` with `episodes1000-gamma1` "
-    "(`norm_obs-episodes1000-gamma1`: the final policies turn over, often past step 300, which 300-step rollouts "
-    "never see), and `norm_obs` with the antisymmetric pair critic (`norm_obs-symmetric`, f(a, b) = 1 - f(b, a) by "
-    "construction, which steadied the comparing variant on Pendulum at 1M), and `norm_obs-episodes1000-gamma1` with "
-    "four actors sharing the critic (`norm_obs-episodes1000-gamma1-actors4`, biased upward as `norm_obs-actors4`), and "
-    "`norm_obs` with training episodes that end once the torso pitch passes pi/2 (`norm_obs-turnover_end`: the "
-    "training-only `benchmarks.turnover.EndOnTurnover`, the evaluation unchanged), and `norm_obs` with a linear "
-    "actor (`norm_obs-linear`: 17-6 instead of 17-128-128-6, the policy class ARS searches on HalfCheetah), and "
-    "that with training episodes that end on turning over with a penalty of 3,000 on the reward of that step "
-    "(`norm_obs-linear-turnover_penalty`, about what the rest of an evaluation earns upright from step 250), and "
-    "`norm_obs` with that penalty on Table 6's actor (`norm_obs-turnover_penalty`), and "
-    "Comparing State PCAC, the thesis's best comparing variant on HalfCheetah (chapter 5.2), at its Table 6 settings "
-    "(`cmp_pcac`, the run of the HalfCheetah-v5 table) and with `norm_obs` (`cmp_pcac-norm_obs`). A variant without a "
-    "row below has no finished run (the documentation's ablation history tells of the stopped ones).",
-    "ablation-embeddings": "Thesis 4.3, Figure 8 (Pendulum-v0, 10 runs of 10M steps each): State PCAC with the flat "
-    "parameter vector (`flat`), the neuron embedding (`neuron`, 512 dimensions) and fingerprinting (`fingerprint`, 512 "
-    "learned probes), each at the hyperparameters the thesis optimised for it (Table 5; fingerprint: Table 1 with a 2M "
-    "buffer). The thesis: flat and neuron learn consistently (about -250 at 10M), fingerprinting is volatile (about "
-    "-550). Here at 2M steps, the budget of the State PCAC target. A variant without a row below was not run.",
-    "ablation-probes": "The probe questions of the embedding study (thesis 4.5 and 6): Comparing Start State "
-    "PCAC with 256 learned probe states (`cmp_ss_pcac`, Table 6) against 10 learned probes (`probes10`; thesis 4.5 "
-    "reports that 10 probes suffice to solve Pendulum with State PCAC) and 256 probes drawn once from a standard "
-    "normal and frozen (`random_probes`, the thesis's closing suggestion); and State PCAC, with observations and targets "
-    "standardised (`NORMALIZED`, as in `pcac-normalized-2M`), at 2M steps with 128 and with 10 learned probes "
-    "(`pcac-normalized-probes128-2M`, `pcac-normalized-probes10-2M`), the probe counts of thesis 4.5, and with the "
-    "neuron embedding (512 neuron vectors, Table 5) instead, its input neuron vectors initialised Xavier-uniform or "
-    "standard normal (`pcac-normalized-neuron-xavier-2M`, `pcac-normalized-neuron-normal-2M`, thesis 4.5's two "
-    "initialisations); and the Comparing variant `cmp_ss_pcac-lin_lr_both-2M` (see `ablation-comparing-2M`, it learns on every seed) "
-    "with the neuron embedding of thesis 4.5 (124-d neuron vectors), both initialisations "
-    "(`cmp_ss_pcac-lin_lr_both-neuron-xavier-2M`, `cmp_ss_pcac-lin_lr_both-neuron-normal-2M`). A variant without a "
-    "row below was not run.",
-}
+
+
+def fill(template: str, **values: object) -> str:
+    """
+    :param template: File name in ``benchmarks/templates/``
+    :param values: The text of each of its ``$placeholders``
+    :return: The filled template; an empty value drops its paragraph, with the blank lines it would leave
+    """
+    text = Template((TEMPLATES / template).read_text()).substitute(values)
+    return re.sub(r"\n{3,}", "\n\n", text).strip()
+
+
+def write_page(path: Path, template: str, **values: object) -> str:
+    """
+    :param path: The markdown file to write
+    :param template: Its template in ``benchmarks/templates/``
+    :param values: The text of each of the template's ``$placeholders``
+    :return: The page as written
+    """
+    text = fill(template, **values) + "\n"
+    path.write_text(text)
+    return text
 
 
 # The targets of the shipped defaults, mean final evaluation over the test seeds (no seed of pcac or cmp_ss_pcac
@@ -339,7 +268,7 @@ def commands(summary: pd.DataFrame, env: str, algos: list[str]) -> str:
         rows = summary[(summary.env == env) & (summary.algo == algo)]
         suite, budget = suite_of(env, algo), suite_budget(env, algo)
         if suite is None:
-            lines.append(f"- `{algo}`: not a run of any set in `benchmarks/suites.py`")
+            lines.append(f"- `{algo}`: not a run of any set in `benchmarks/suites/`")
             continue
         command = f"python -m benchmarks.run --suite {suite} --algos {algo} --seeds {' '.join(map(str, sorted(rows.seed)))}"
         if budget is not None and rows.env_steps.min() < budget and not find_spec(env, algo).match_wall:  # type: ignore[union-attr]
@@ -441,13 +370,22 @@ def wall_ratio(results: Path, summary: pd.DataFrame, env: str, suites: tuple[str
     best_by_wall, best = max(pcvf, key=lambda algo: by_wall[algo]), max(pcvf, key=lambda algo: means[algo])
     counts = {algo: f"{seeds[algo]} seed{'s' if seeds[algo] > 1 else ''}" for algo in {best_by_wall, best, "td3"}}
     best_wall = float(rows[rows.algo == best].wall_s.median())
-    return (
-        f"At equal training wall-clock, TD3's ({td3_wall:.0f} s, median over its seeds), best PCVF run of {sets} by "
-        f"then (`{best_by_wall}`, {by_wall[best_by_wall]:.1f}, {counts[best_by_wall]}: each seed's last evaluation at or "
-        f"before {td3_wall:.0f} s of training) over TD3 ({means['td3']:.1f}, {counts['td3']}, final evaluations): "
-        f"**{by_wall[best_by_wall] / means['td3']:.2f}**. At the end of its budget ({best_wall:.0f} s, "
-        f"{best_wall / td3_wall:.1f}x TD3's time), best PCVF run of {sets} (`{best}`, {means[best]:.1f}, "
-        f"{counts[best]}) over TD3: **{means[best] / means['td3']:.2f}**."
+    return fill(
+        "wall_ratio.md",
+        td3_wall=f"{td3_wall:.0f}",
+        sets=sets,
+        best_by_wall=best_by_wall,
+        by_wall_mean=f"{by_wall[best_by_wall]:.1f}",
+        by_wall_seeds=counts[best_by_wall],
+        td3_mean=f"{means['td3']:.1f}",
+        td3_seeds=counts["td3"],
+        by_wall_ratio=f"{by_wall[best_by_wall] / means['td3']:.2f}",
+        best_wall=f"{best_wall:.0f}",
+        wall_factor=f"{best_wall / td3_wall:.1f}",
+        best=best,
+        best_mean=f"{means[best]:.1f}",
+        best_seeds=counts[best],
+        best_ratio=f"{means[best] / means['td3']:.2f}",
     )
 
 
@@ -462,13 +400,13 @@ def section(results: Path, summary: pd.DataFrame, env: str, algos: list[str], na
     :param table_text: The runs' table (:func:`table`)
     :return: The table, the commands and the two plots, in markdown
     """
-    parts = [table_text, "Commands:\n\n" + commands(summary, env, algos)]
+    plots = []
     for x, what in (("env_steps", "env steps"), ("wall_s", "wall-clock")):
         path = results / "plots" / f"{name}_{x}.png"
         title = f"{env}, {name} against {what}" if name != env else f"{env} against {what}"
         plot(results, summary, env, algos, x, path, title)
-        parts.append(f"![{title}]({os.path.relpath(path, output.parent)})")
-    return "\n\n".join(parts)
+        plots.append(f"![{title}]({os.path.relpath(path, output.parent)})")
+    return fill("runs.md", table=table_text, commands=commands(summary, env, algos), plots="\n\n".join(plots))
 
 
 def in_suite_order(env: str, algos: set[str]) -> list[str]:
@@ -484,7 +422,7 @@ def in_suite_order(env: str, algos: set[str]) -> list[str]:
 def critic_diagnostics(path: Path) -> str:
     """
     :param path: ``critic_diagnostics.csv`` of :mod:`benchmarks.critic_diagnostics`
-    :return: Its rows as a markdown table, with the command that wrote them
+    :return: Its section: the rows as a markdown table, with the command that wrote them
     """
     rows = pd.read_csv(path)
     header = ["variant", "seed", "env steps", "sigma", "true return of the perturbed", "critic's value", "rank corr.",
@@ -503,12 +441,7 @@ def critic_diagnostics(path: Path) -> str:
         f"--timesteps {int(rows.env_steps.iloc[0])} --policies {int(rows.n_policies.iloc[0])} "
         f"--start-states {int(rows.start_states.iloc[0])} --ascent-steps {int(rows.ascent_steps.iloc[0])}`"
     )
-    return (
-        f"{command}: State PCAC trained, then frozen; discounted returns from fixed start states of the actor "
-        "and of perturbations theta + sigma * N(0, I) (0.1 is the thesis's exploration noise), the critic's values "
-        "there, their rank correlation across the perturbations, and the change of the actor's true and predicted "
-        "return after the actor steps on the frozen critic.\n\n" + "\n".join(lines)
-    )
+    return fill("critic_diagnostics.md", command=command, table="\n".join(lines))
 
 
 def mean_std_text(values: pd.Series) -> str:
@@ -565,14 +498,7 @@ def headline(results: Path, test: pd.DataFrame, dev: pd.DataFrame, env: str) -> 
             f"**{scores.mean():.1f}**{spread} | {iqm:.1f} [{low:.1f}, {high:.1f}] | {scores.min():.1f} | {again} | "
             f"{target_text} | {tried} |"
         )
-    return (
-        f"The shipped defaults (`hyperparams/<key>.yml`, the classes' defaults) on fresh test seeds ({TEST_SEED} on), "
-        "each run once after the choice was frozen; the zoo baselines at their zoo settings on the same seeds. "
-        "*final eval*: each seed's last evaluation (10 episodes), mean +/- sample std over seeds; *re-evaluated*: each "
-        "seed's final model on 100 other episodes (`benchmarks.final_policies`); *configurations tried*: every "
-        "configuration of that key run on the development seeds (0-4), the thesis's settings and every ablation "
-        "included, from which the default was chosen.\n\n" + "\n".join(lines)
-    )
+    return "\n".join(lines)
 
 
 def first_reaching(curve: pd.DataFrame, threshold: float) -> Optional[pd.Series]:
@@ -621,19 +547,14 @@ def time_to_threshold(results: Path, summary: pd.DataFrame, env: str, algos: lis
             )
     if not td3_median:
         return None
-    return (
-        "Time to threshold: the training CPU seconds (one core, evaluations left out: the curves' `cpu_s`) and env "
-        "steps to each seed's first evaluation at or above the threshold, over the seeds that reached it; the "
-        "ratio is of the medians, to TD3's. A loaded machine inflates CPU seconds far less than wall-clock.\n\n"
-        + "\n".join(lines)
-    )
+    return fill("time_to_threshold.md", table="\n".join(lines))
 
 
 def final_policies(path: Path, summary: pd.DataFrame) -> str:
     """
     :param path: ``final_policies.csv`` of :mod:`benchmarks.final_policies`
     :param summary: The summary rows (for the runs' own final evaluation of the same seeds)
-    :return: Per run label and episode count, the final policies' returns over seeds, with the command
+    :return: Its section: per run label and episode count, the final policies' returns over seeds, with the command
     """
     rows = pd.read_csv(path)
     header = ["env", "variant", "seeds", "episodes per seed", "final eval (own)", "final policy re-evaluated",
@@ -653,13 +574,12 @@ def final_policies(path: Path, summary: pd.DataFrame) -> str:
         for (env, episodes), group in rows.groupby(["env", "episodes"], sort=False)
     )
     own_episodes = "/".join(str(value) for value in sorted(set(summary[summary.algo.isin(rows.algo)].eval_episodes)))
-    return (
-        f"{commands} (evaluation seed {', '.join(str(value) for value in sorted(set(rows.eval_seed)))}): each "
-        "seed's model as saved at the end of training, evaluated deterministically again on more episodes, from the "
-        f"same start states for every model; beside it the runs' own final evaluation ({own_episodes} episodes) of "
-        "the same seeds. A model with several actors is scored with the actor that did best on 10 other episodes "
-        "(evaluation seed + 1), not the best on the scored ones as in its own evaluation. Mean +/- std over seeds of "
-        "each seed's mean.\n\n" + "\n".join(lines)
+    return fill(
+        "final_policies.md",
+        commands=commands,
+        eval_seeds=", ".join(str(value) for value in sorted(set(rows.eval_seed))),
+        own_episodes=own_episodes,
+        table="\n".join(lines),
     )
 
 
@@ -687,14 +607,7 @@ def final_policy_angles(path: Path) -> str:
             f"| `{algo}` | {seed_list(seeds)} | {count} | {group.episode_return.mean():.1f} | {' | '.join(cells)} | "
             f"{100 * fell:.0f}% of {len(above) // len(seeds)} |"
         )
-    return (
-        "The same evaluations, episode by episode (`benchmarks/results/final_policy_episodes.csv`): the mean "
-        "return over the seeds' episodes by the pendulum's start angle from upright (in brackets: episodes per seed "
-        "in that range; the start states are the same for every model), and the share of the episodes that started "
-        "above the horizontal in which the pendulum went below it (let fall and swung up again rather than held; with "
-        "Pendulum-v1's torque limit of 2 a pendulum at rest can be held only within about 0.41 rad of upright).\n\n"
-        + "\n".join(lines)
-    )
+    return fill("final_policy_angles.md", table="\n".join(lines))
 
 
 def final_policy_flips(path: Path) -> str:
@@ -720,112 +633,111 @@ def final_policy_flips(path: Path) -> str:
             f"{f'{upright.episode_return.mean():.1f}' if len(upright) else '-'} | "
             f"{f'{over.flip_step.median():.0f}' if len(over) else '-'} |"
         )
-    return (
-        "The HalfCheetah-v5 evaluations, episode by episode (`benchmarks/results/final_policy_flips.csv`): in how many "
-        "episodes the cheetah turned over (torso pitch past pi/2; the episode goes on, and what it earns on its back "
-        "depends on whether the policy learnt to run that way), the mean return of those and of the others, and the "
-        "median step at which it turned (training rollouts are 300 steps, evaluation episodes 1000).\n\n" + "\n".join(lines)
-    )
+    return fill("final_policy_flips.md", table="\n".join(lines))
 
 
-def report(results: Path, output: Path, embeddings: Path) -> str:
+def write_docs_pages(results: Path, summary: pd.DataFrame, docs: Path) -> None:
+    """
+    Write the documentation pages of ``DOCS_PAGES`` from their templates in ``benchmarks/templates/docs/``.
+
+    :param results: Results folder
+    :param summary: Output of :func:`load_summary`
+    :param docs: Folder of the pages
+    """
+    results_figures = figures.Figures(results, summary)
+    for page in DOCS_PAGES:
+        (docs / page).write_text(figures.fill((TEMPLATES / "docs" / page).read_text(), results_figures))
+
+
+def report(results: Path, output: Path, embeddings: Path, docs: Optional[Path] = None) -> str:
     """
     :param results: Results folder
     :param output: The markdown file to write
     :param embeddings: The embedding studies' markdown, linked when it exists
+    :param docs: Folder of the documentation pages that quote results, to write too (None: not written)
     :return: The main page's markdown (the ablations go to ``RESULTS_ablations.md`` beside it)
     """
     summary = everything = load_summary(results)
+    if docs is not None:
+        write_docs_pages(results, everything, docs)
+    today = datetime.date.today().isoformat()
     dates = sorted(set(summary.date))
-    parts = [
-        "# Benchmarks: PCVF against the zoo baselines",
-        f"Generated by `python -m benchmarks.report` on {datetime.date.today().isoformat()} from "
-        f"`benchmarks/results/summary.csv` and the learning curves `benchmarks/results/<env>/<algo>/seed<k>.csv`, "
-        f"written by `python -m benchmarks.run --suite <set>` (run sets: {', '.join(f'`{name}`' for name in SUITES)}; "
-        f"budgets and seed counts in `benchmarks/suites.py`). Runs dated {dates[0]}..{dates[-1]}.",
-        "Each run trains through the zoo front end with its shipped hyperparameters (`hyperparams/`, "
-        "the zoo's files for the zoo's keys on Pendulum) and one torch thread (HalfCheetah `nstep_pcac` seed 2: two for "
-        "1.2M of its 3M steps), and is evaluated deterministically "
-        "at step 0, at evenly spaced env steps and at the end (*evaluations*: how many, times the episodes of "
-        "each), on full-length episodes (HalfCheetah trains on 300-step rollouts and is evaluated on 1000). *final eval*: the last "
-        "evaluation of each seed; *last quarter*: each seed's mean over its evaluations in the last quarter of "
-        "its env steps (end included: 6 of the 21 evaluations of a default run), steadier where returns swing between evaluations; *train wall s* / *train CPU s*: the training process's own time with the "
-        "evaluations left out, on 2 CPU cores shared with other jobs (CPU below wall means the process waited "
-        "for a core). A run whose env steps fall short of the suite's budget is marked **shorter run**. "
-        "Published figures are quoted with their sources; the thesis used "
-        "Pendulum-v0 and HalfCheetah-v2, the zoo HalfCheetah-v3; the zoo's +/- is the spread over the evaluation "
-        "episodes of one trained agent, ours the sample standard deviation (ddof=1) over seeds of each seed's mean.",
-    ]
+    sections = []
     envs = sorted(set(summary.env), key=lambda env: (env != PENDULUM, env))
     test, summary = summary[summary.seed >= TEST_SEED], summary[summary.seed < TEST_SEED]
     for env in envs:
-        headline_text = headline(results, test, summary, env)
-        if headline_text:
+        headline_table = headline(results, test, summary, env)
+        if headline_table:
             algos = in_suite_order(env, set(test[test.env == env].algo))
-            parts += [
-                f"## {env}: the defaults on test seeds",
-                headline_text,
-                section(results, test, env, algos, f"{env}_test", output, table(results, test, env, algos)),
-            ]
-            timing = time_to_threshold(results, test, env, algos)
-            if timing:
-                parts.append(timing)
+            sections.append(
+                fill(
+                    "test_seeds.md",
+                    env=env,
+                    test_seed=TEST_SEED,
+                    headline=headline_table,
+                    runs=section(results, test, env, algos, f"{env}_test", output, table(results, test, env, algos)),
+                    time_to_threshold=time_to_threshold(results, test, env, algos) or "",
+                )
+            )
     for env in envs:
         algos = [
             algo for algo in in_suite_order(env, set(summary[summary.env == env].algo)) if suite_of(env, algo) not in ABLATIONS
         ]
         if algos:
-            table_text = table(results, summary, env, algos)
-            parts += [
-                f"## {env}: thesis settings and baselines, development seeds",
-                "The thesis's settings (`-conf thesis/<key>.yml`, labels `<key>-thesis`) and the zoo baselines on the "
-                "development seeds: what the defaults were chosen against, not headline figures.",
-                section(results, summary, env, algos, env, output, table_text),
-            ]
             ratio = wall_ratio(results, summary, env, HALFCHEETAH_SUITES) if env == HALFCHEETAH else None
-            if ratio:
-                parts.append(ratio)
-    studies = [
-        "# Ablations and studies",
-        f"Generated by `python -m benchmarks.report` on {datetime.date.today().isoformat()}, as "
-        f"[RESULTS.md]({output.name}), whose notes on the columns hold here too. Development seeds only: every "
-        "ablation changes the thesis's settings (`-conf thesis/<key>.yml`).",
-    ]
+            runs = section(results, summary, env, algos, env, output, table(results, summary, env, algos))
+            sections.append(fill("development.md", env=env, runs=runs, wall_ratio=ratio or ""))
+    studies = []
     for suite in ABLATIONS:
         env = SUITES[suite][0].env
         labels = [spec.name for spec in SUITES[suite] if spec.name in set(summary[summary.env == env].algo)]
         if labels:
             table_text = table(results, summary, env, labels, actors=suite == "ablation-actors")
-            studies += [
-                f"## Ablation `{suite}` ({env})",
-                ABLATION_PUBLISHED[suite],
-                section(results, summary, env, labels, suite, output, table_text),
-            ]
+            suite_file = FOLDER / f"{suite}.yml"
             ratio = wall_ratio(results, summary, env, (suite,)) if env == HALFCHEETAH else None
-            if ratio:
-                studies.append(ratio)
+            studies.append(
+                fill(
+                    "ablation.md",
+                    suite=suite,
+                    env=env,
+                    description=DESCRIPTIONS[suite],
+                    suite_file=f"benchmarks/suites/{suite_file.name}",
+                    suite_link=os.path.relpath(suite_file, output.parent),
+                    runs=section(results, summary, env, labels, suite, output, table_text),
+                    wall_ratio=ratio or "",
+                )
+            )
     if (results / "critic_diagnostics.csv").exists():
-        studies += ["## What State PCAC's critic knows about the actor's neighbourhood (Pendulum-v1)",
-                    critic_diagnostics(results / "critic_diagnostics.csv")]  # fmt: skip
+        studies.append(critic_diagnostics(results / "critic_diagnostics.csv"))
     if (results / "final_policies.csv").exists():
-        studies += [
-            "## Final policies on more evaluation episodes",
-            final_policies(results / "final_policies.csv", everything),
-        ]
+        studies.append(final_policies(results / "final_policies.csv", everything))
         if (results / "final_policy_episodes.csv").exists():
             studies.append(final_policy_angles(results / "final_policy_episodes.csv"))
         if (results / "final_policy_flips.csv").exists():
             studies.append(final_policy_flips(results / "final_policy_flips.csv"))
-    ablations = output.with_name(ABLATIONS_PAGE)
-    ablations.write_text("\n\n".join(studies) + "\n")
-    links = [f"- [{ABLATIONS_PAGE}]({ABLATIONS_PAGE}): every ablation, the critic diagnostics and the final policies "
-             "re-evaluated on more episodes"]  # fmt: skip
-    if embeddings.exists():
-        links.append(f"- [{embeddings.name}]({os.path.relpath(embeddings, output.parent)}): the embedding studies")
-    parts += ["## More results", "\n".join(links)]
-    text = "\n\n".join(parts) + "\n"
-    output.write_text(text)
-    return text
+    write_page(
+        output.with_name(ABLATIONS_PAGE),
+        "RESULTS_ablations.md",
+        today=today,
+        main_page=output.name,
+        sections="\n\n".join(studies),
+    )
+    embeddings_link = (
+        f"- [{embeddings.name}]({os.path.relpath(embeddings, output.parent)}): the embedding studies"
+        if embeddings.exists()
+        else ""
+    )
+    return write_page(
+        output,
+        "RESULTS.md",
+        today=today,
+        suites=", ".join(f"`{name}`" for name in SUITES),
+        first_date=dates[0],
+        last_date=dates[-1],
+        sections="\n\n".join(sections),
+        ablations_page=ABLATIONS_PAGE,
+        embeddings_link=embeddings_link,
+    )
 
 
 def main() -> None:
@@ -833,9 +745,10 @@ def main() -> None:
     parser.add_argument("--results", type=Path, default=RESULTS, help="results folder of benchmarks.run")
     parser.add_argument("--output", type=Path, default=OUTPUT, help="markdown file to write")
     parser.add_argument("--embeddings", type=Path, default=EMBEDDINGS, help="markdown of the embedding studies, linked")
+    parser.add_argument("--docs", type=Path, default=DOCS, help="folder of the documentation pages that quote results")
     args = parser.parse_args()
-    report(args.results, args.output, args.embeddings)
-    print(f"wrote {args.output}")
+    report(args.results, args.output, args.embeddings, args.docs)
+    print(f"wrote {args.output}, {args.output.with_name(ABLATIONS_PAGE)} and {', '.join(DOCS_PAGES)} in {args.docs}")
 
 
 if __name__ == "__main__":
