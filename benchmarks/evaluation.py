@@ -29,9 +29,11 @@ class TimedEvalCallback(BaseCallback):
     Each evaluation appends a row to ``curve_path`` (columns ``CURVE_COLUMNS``): ``wall_s`` and
     ``cpu_s`` are the wall-clock and CPU seconds of this process since training started, with the
     evaluations' own time left out. For a model with several actors (``n_actors > 1``) every actor is
-    evaluated on the same number of episodes: ``eval_mean``/``eval_std`` are the best actor's,
-    ``actors_mean`` the mean over actors (thesis 5.3, Figures 15 and 16); otherwise ``actors_mean``
-    equals ``eval_mean``.
+    evaluated on the same number of episodes: ``eval_mean``/``eval_std`` are those of the actor the model
+    deploys (``predict``'s, chosen by the model on its exploration episodes, never on these), ``actors_mean``
+    the mean over actors (thesis 5.3, Figures 15 and 16); otherwise ``actors_mean`` equals ``eval_mean``.
+    (Curves written before 2026-12-22 took the best actor on the evaluation episodes themselves, as the thesis
+    does, which favours the luckiest draw.)
 
     With ``checkpoints``, an evaluation that comes ``checkpoint_interval_s`` or more of training time
     after the last checkpoint also writes one (:mod:`benchmarks.checkpoint`; its time is left out like
@@ -142,7 +144,7 @@ class TimedEvalCallback(BaseCallback):
         sync_envs_normalization(self.training_env, self.eval_env)
         if getattr(self.model, "n_actors", 1) > 1:
             results = self.model.evaluate_actors(self.eval_env, self.n_eval_episodes, select_best=False)  # type: ignore[attr-defined]
-            eval_mean, eval_std = max(results, key=lambda result: result[0])
+            eval_mean, eval_std = results[int(self.model.policy.active_actor)]
             actors_mean = float(np.mean([mean for mean, _ in results]))
         else:
             eval_mean, eval_std = evaluate_policy(

@@ -6,8 +6,9 @@ an unlucky draw of 10. Each seed's model as the zoo saved it at the end of train
 episodes, under the ``VecNormalize`` statistics saved with it, from the same start states for every
 model (one evaluation seed). A model with several actors is evaluated with the actor that scored best on
 ``SELECTION_EPISODES`` other episodes (evaluation seed + 1), so that no actor is chosen on the episodes
-that score it (the runs' own evaluations take the best actor on the same episodes, as thesis 5.3 does,
-which favours the luckiest draw). One row per (env, label, seed, episodes) goes to
+that score it (the runs' own evaluations score the actor the model deploys, chosen on its exploration
+episodes; until 2026-12-22 they took the best actor on the evaluation episodes themselves, as thesis 5.3
+does, which favours the luckiest draw). One row per (env, label, seed, episodes) goes to
 ``benchmarks/results/final_policies.csv``: ``env, algo, seed, env_steps, episodes, eval_seed, eval_mean,
 eval_std, eval_p10, eval_min, date`` (``eval_p10``: the 10th percentile of the episode returns).
 On Pendulum-v1 each episode also gets a row in ``benchmarks/results/final_policy_episodes.csv``: ``env, algo,

@@ -5,6 +5,7 @@
 # standardised inside the algorithm, statistics frozen after 10 warm-up episodes of fresh networks;
 # returns standardised;
 # the actor's learning rate decayed linearly from 1e-3 to 0 over the budget;
+# four actors share the critic (n_actors 4), predict uses the one whose recent exploration earned most;
 # n_timesteps: the benchmarks' budgets (Pendulum 1M, HalfCheetah 3M).
 # How they were chosen, on dev seeds: docs/guide/defaults.rst.
 
@@ -24,6 +25,7 @@ Pendulum-v1:
   critic_steps: 10
   actor_steps: 10
   gamma: 0.99
+  n_actors: 4
   normalize_obs: True
   warmup_episodes: 10
   normalize_targets: True
@@ -45,6 +47,7 @@ HalfCheetah-v5:
   critic_steps: 8
   actor_steps: 7
   gamma: 0.99
+  n_actors: 4
   normalize_obs: True
   warmup_episodes: 10
   normalize_targets: True

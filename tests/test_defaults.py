@@ -33,6 +33,7 @@ def test_class_defaults_follow_the_shipped_yml(key):
     for name in GENERIC_OPTIONS:
         # normalize_targets: False where the class does not regress on the stored returns
         assert getattr(model, name) == hyperparams.get(name, False), name
+    assert model.n_actors == hyperparams.get("n_actors", 1)
     for name in SCHEDULES:
         expected, actual = as_schedule(hyperparams[name]), FloatSchedule(getattr(model, name))
         for progress_remaining in (1.0, 0.5, 0.0):
@@ -41,10 +42,13 @@ def test_class_defaults_follow_the_shipped_yml(key):
 
 @pytest.mark.parametrize("key", sorted(PCVF_ALGOS))
 def test_thesis_set_switches_the_additions_off(key):
+    default_actors = PCVF_ALGOS[key]("MlpPolicy", "Pendulum-v1", **_value_input(key), seed=0).n_actors
     with open(HYPERPARAMS_DIR / "thesis" / f"{key}.yml") as file:
         for env_id, hyperparams in yaml.safe_load(file).items():
             assert hyperparams["normalize_obs"] is False and hyperparams["warmup_episodes"] == 0, env_id
             assert not isinstance(hyperparams["learning_rate"], str), env_id
+            # The thesis trains one actor (its multi-actor runs are their own experiment)
+            assert hyperparams.get("n_actors", default_actors) == 1, env_id
 
 
 class RecordActorLearningRate(BaseCallback):

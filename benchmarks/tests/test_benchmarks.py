@@ -352,8 +352,25 @@ def test_callback_evaluates_on_schedule_and_every_actor(tmp_path, n_actors):
     for row in rows:
         if n_actors == 1:
             assert row["actors_mean"] == row["eval_mean"]
-        else:  # the best actor's mean, and the mean over both
-            assert float(row["actors_mean"]) <= float(row["eval_mean"])
+
+
+def test_callback_scores_the_deployed_actor_not_the_best(tmp_path):
+    from stable_baselines3.common.env_util import make_vec_env
+
+    from sb3_pcvf import PCAC
+
+    model = PCAC(
+        "MlpPolicy", "Pendulum-v1", n_actors=2, embedding_kwargs=dict(n_probes=4),
+        policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16])), critic_steps=1, actor_steps=1, seed=0,
+    )  # fmt: skip
+    # Actor 1 scores best on the evaluation episodes, but the model deploys actor 0
+    model.evaluate_actors = lambda env, n_eval_episodes, select_best: [(-500.0, 5.0), (-100.0, 1.0)]
+    model.select_actor(0)
+    curve = tmp_path / "curve.csv"
+    callback = TimedEvalCallback(make_vec_env("Pendulum-v1", seed=1), eval_freq=300, n_eval_episodes=2, curve_path=curve)
+    model.learn(600, callback=callback)
+    for row in read_csv(curve):
+        assert (float(row["eval_mean"]), float(row["eval_std"]), float(row["actors_mean"])) == (-500.0, 5.0, -300.0)
 
 
 def test_wall_limit_stops_training(tmp_path):

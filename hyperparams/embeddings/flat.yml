@@ -23,6 +23,7 @@ Pendulum-v1:
   critic_steps: 10
   actor_steps: 10
   gamma: 0.99
+  n_actors: 1
   normalize_obs: False
   warmup_episodes: 0
   normalize_targets: False
@@ -44,6 +45,7 @@ HalfCheetah-v5:
   critic_steps: 5
   actor_steps: 5
   gamma: 0.99
+  n_actors: 1
   normalize_obs: False
   warmup_episodes: 0
   normalize_targets: False

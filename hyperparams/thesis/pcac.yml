@@ -26,6 +26,7 @@ Pendulum-v1:
   critic_steps: 10
   actor_steps: 10
   gamma: 0.99
+  n_actors: 1
   normalize_obs: False
   warmup_episodes: 0
   normalize_targets: False
@@ -48,6 +49,7 @@ HalfCheetah-v5:
   critic_steps: 8
   actor_steps: 7
   gamma: 0.99
+  n_actors: 1
   normalize_obs: False
   warmup_episodes: 0
   normalize_targets: False

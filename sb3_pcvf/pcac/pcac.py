@@ -20,6 +20,9 @@ from sb3_pcvf.embeddings import check_embedding
 
 # The actor's default learning rate: decayed linearly from 1e-3 to 0 over the learn() budget
 DEFAULT_LEARNING_RATE = LinearSchedule(1e-3, 0.0, 1.0)
+# Four actors share the critic by default, so that a run whose single actor would settle in a poor local optimum
+# still deploys one that learned (thesis 5.3)
+DEFAULT_N_ACTORS = 4
 
 
 class PCAC(BasePCVF):
@@ -63,7 +66,8 @@ class PCAC(BasePCVF):
         it from log-uniformly for each exploration policy
     :param epsilon: Probability of exploring with the unperturbed actor
     :param random_policy_prob: Probability of exploring with a freshly initialised network
-    :param n_actors: Number of actors sharing the critic
+    :param n_actors: Number of actors sharing the critic (by default 4; ``predict`` uses the one whose recent
+        exploration episodes earned most)
     :param normalize_obs: Standardise the observations the policies see, with statistics of the warm-up
         episodes, frozen from then on
     :param warmup_episodes: Episodes of freshly initialised networks collected before the first update
@@ -103,7 +107,7 @@ class PCAC(BasePCVF):
         noise_std: NoiseStd = 0.1,
         epsilon: float = 0.0,
         random_policy_prob: float = 0.0,
-        n_actors: int = 1,
+        n_actors: int = DEFAULT_N_ACTORS,
         normalize_obs: bool = True,
         warmup_episodes: int = 10,
         normalize_targets: bool = True,
@@ -271,7 +275,8 @@ class StartStatePCAC(PCAC):
         it from log-uniformly for each exploration policy
     :param epsilon: Probability of exploring with the unperturbed actor
     :param random_policy_prob: Probability of exploring with a freshly initialised network
-    :param n_actors: Number of actors sharing the critic
+    :param n_actors: Number of actors sharing the critic (by default 4; ``predict`` uses the one whose recent
+        exploration episodes earned most)
     :param normalize_obs: Standardise the observations the policies see, with statistics of the warm-up
         episodes, frozen from then on
     :param warmup_episodes: Episodes of freshly initialised networks collected before the first update
@@ -307,7 +312,7 @@ class StartStatePCAC(PCAC):
         noise_std: NoiseStd = 0.1,
         epsilon: float = 0.0,
         random_policy_prob: float = 0.0,
-        n_actors: int = 1,
+        n_actors: int = DEFAULT_N_ACTORS,
         normalize_obs: bool = True,
         warmup_episodes: int = 10,
         normalize_targets: bool = True,
@@ -381,7 +386,8 @@ class StateActionPCAC(PCAC):
         it from log-uniformly for each exploration policy
     :param epsilon: Probability of exploring with the unperturbed actor
     :param random_policy_prob: Probability of exploring with a freshly initialised network
-    :param n_actors: Number of actors sharing the critic
+    :param n_actors: Number of actors sharing the critic (by default 4; ``predict`` uses the one whose recent
+        exploration episodes earned most)
     :param normalize_obs: Standardise the observations the policies see, with statistics of the warm-up
         episodes, frozen from then on
     :param warmup_episodes: Episodes of freshly initialised networks collected before the first update
@@ -417,7 +423,7 @@ class StateActionPCAC(PCAC):
         noise_std: NoiseStd = 0.1,
         epsilon: float = 0.0,
         random_policy_prob: float = 0.0,
-        n_actors: int = 1,
+        n_actors: int = DEFAULT_N_ACTORS,
         normalize_obs: bool = True,
         warmup_episodes: int = 10,
         normalize_targets: bool = True,
