@@ -9,6 +9,8 @@ final evaluations, mean +/- sample std over the development seeds), and:
 - ``initial``: the first evaluation of each curve (the untrained actor, at step 0), then over seeds;
 - ``last_quarter``: the mean evaluation over the last quarter of each curve, then over seeds;
 - ``actors_mean``: the final mean over all actors of a multi-actor run, then over seeds;
+- ``solve_cpu_s``: the median training CPU seconds to the first evaluation at or above the env's ``SOLVED``
+  return, over the seeds that got there (``496 s (2 of 5 seeds)``);
 - ``seeds``: the seeds the figure is over (``0-4``);
 - ``per_seed``: each seed's final evaluation, in seed order (``-316.0, -883.5, ...``);
 - ``<statistic>@<seeds>``: the same over some seeds only, e.g. ``final@0-2`` or ``reeval@0``.
@@ -23,7 +25,10 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from benchmarks.suites import TEST_SEED
+from benchmarks.suites import PENDULUM, TEST_SEED
+
+# The return at which an env counts as solved, for ``solve_cpu_s``
+SOLVED = {PENDULUM: -200.0}
 
 
 def parse_seeds(text: str) -> list[int]:
@@ -79,13 +84,17 @@ class RunFigure:
             )
         if statistic == "seeds":
             return seeds_text(sorted(per_seed.index))
+        if statistic == "solve_cpu_s":
+            reached = per_seed.dropna()
+            return f"{np.median(reached):.0f} s ({len(reached)} of {len(per_seed)} seeds)" if len(reached) else "never"
         if statistic == "per_seed":
             return ", ".join(f"{value:.1f}" for value in per_seed.sort_index())
         return mean_std_text(per_seed.to_numpy(dtype=float))
 
     def per_seed(self, statistic: str) -> pd.Series:
         """
-        :param statistic: ``final``, ``reeval``, ``initial``, ``last_quarter``, ``actors_mean``, ``seeds`` or ``per_seed``
+        :param statistic: ``final``, ``reeval``, ``initial``, ``last_quarter``, ``actors_mean``, ``solve_cpu_s``, ``seeds``
+            or ``per_seed``
         :return: The statistic of each seed, indexed by seed
         """
         if statistic in ("final", "seeds", "per_seed"):
@@ -96,11 +105,14 @@ class RunFigure:
             rows = self.figures.final_policies
             rows = rows[(rows.env == self.env) & (rows.algo == self.label)]
             return rows.set_index("seed").eval_mean
-        if statistic in ("initial", "last_quarter", "actors_mean"):
+        if statistic in ("initial", "last_quarter", "actors_mean", "solve_cpu_s"):
             values = {}
             for path in sorted((self.figures.results / self.env / self.label).glob("seed*.csv")):
                 curve = pd.read_csv(path)
-                if statistic == "initial":
+                if statistic == "solve_cpu_s":
+                    reached = curve[curve.eval_mean >= SOLVED[self.env]]
+                    values[int(path.stem[4:])] = float(reached.cpu_s.iloc[0]) if len(reached) else np.nan
+                elif statistic == "initial":
                     values[int(path.stem[4:])] = float(curve.eval_mean.iloc[0])
                 elif statistic == "actors_mean":
                     values[int(path.stem[4:])] = float(curve.actors_mean.iloc[-1])

@@ -8,10 +8,11 @@ learning curves (mean +/- std over seeds) against env steps and against wall-clo
 final-policy re-evaluations go to ``benchmarks/RESULTS_ablations.md``; ``benchmarks/RESULTS_embeddings.md`` is
 linked. The pages' structure and prose are the ``string.Template`` files of ``benchmarks/templates/``, whose
 ``$placeholders`` this module fills with the tables, plots and figures. The documentation pages that quote results
-(``docs/guide/ablations.rst``) are written from ``benchmarks/templates/docs/``, every figure in them named by its run
+(the ablation history, the defaults and the algorithm pages' results) are written from
+``benchmarks/templates/docs/``, every figure in them named by its run
 and filled in by :mod:`benchmarks.figures`. Nothing else is written (the README is not generated)::
 
-    python -m benchmarks.report [--results benchmarks/results] [--output benchmarks/RESULTS.md] [--docs docs/guide]
+    python -m benchmarks.report [--results benchmarks/results] [--output benchmarks/RESULTS.md] [--docs docs]
 """
 
 import argparse
@@ -51,9 +52,16 @@ RESULTS = BENCHMARKS / "results"
 OUTPUT = BENCHMARKS / "RESULTS.md"
 EMBEDDINGS = BENCHMARKS / "RESULTS_embeddings.md"
 TEMPLATES = BENCHMARKS / "templates"
-# The documentation pages whose figures come from the results, written from templates/docs/
-DOCS = BENCHMARKS.parent / "docs" / "guide"
-DOCS_PAGES = ("ablations.rst",)
+# The documentation pages whose figures come from the results, written from templates/docs/<page>
+DOCS = BENCHMARKS.parent / "docs"
+DOCS_PAGES = (
+    "guide/ablations.rst",
+    "guide/defaults.rst",
+    "modules/pcac.rst",
+    "modules/comparing.rst",
+    "modules/pssvf.rst",
+    "modules/psvf.rst",
+)
 # Written beside the main page
 ABLATIONS_PAGE = "RESULTS_ablations.md"
 BOOTSTRAP_REPS = 2000
@@ -476,7 +484,11 @@ def headline(results: Path, test: pd.DataFrame, dev: pd.DataFrame, env: str) -> 
     header = ["key", "test seeds", "env steps", "final eval, mean +/- std", "IQM [95% CI]", "worst seed",
               "re-evaluated on 100 episodes", "target", "configurations tried on dev seeds"]  # fmt: skip
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
-    for algo in in_suite_order(env, set(rows.algo)):
+    # The shipped defaults and the baselines: a run under its plain key (an earlier frozen default keeps its own label)
+    shipped = [
+        algo for algo in in_suite_order(env, set(rows.algo)) if (spec := find_spec(env, algo)) and spec.name == spec.key
+    ]
+    for algo in shipped:
         group = rows[rows.algo == algo].sort_values("seed")
         scores = group.eval_mean.to_numpy(dtype=float)
         iqm, low, high = iqm_interval(scores)
@@ -748,7 +760,7 @@ def main() -> None:
     parser.add_argument("--docs", type=Path, default=DOCS, help="folder of the documentation pages that quote results")
     args = parser.parse_args()
     report(args.results, args.output, args.embeddings, args.docs)
-    print(f"wrote {args.output}, {args.output.with_name(ABLATIONS_PAGE)} and {', '.join(DOCS_PAGES)} in {args.docs}")
+    print(f"wrote {args.output}, {args.output.with_name(ABLATIONS_PAGE)} and, in {args.docs}, {', '.join(DOCS_PAGES)}")
 
 
 if __name__ == "__main__":

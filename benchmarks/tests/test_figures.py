@@ -28,7 +28,12 @@ def results(tmp_path: Path) -> Path:
     curves.mkdir(parents=True)
     for seed, late in [(0, -100.0), (1, -300.0)]:
         pd.DataFrame(
-            {"env_steps": [0, 50, 80, 100], "eval_mean": [-1000.0, -500.0, late, late], "actors_mean": [0, 0, 0, late * 2]}
+            {
+                "env_steps": [0, 50, 80, 100],
+                "eval_mean": [-1000.0, -500.0, late, late],
+                "actors_mean": [0, 0, 0, late * 2],
+                "cpu_s": [0.0, 5.0, 8.0, 10.0],
+            }
         ).to_csv(curves / f"seed{seed}.csv", index=False)
     return tmp_path
 
@@ -38,12 +43,12 @@ def test_figures_are_filled_from_the_results(results):
     template = (
         "{Pendulum-v1/run:final} on {Pendulum-v1/run:seeds}; {Pendulum-v1/run:final@0-1}; {Pendulum-v1/single:final}; "
         "{Pendulum-v1/run:reeval}; {Pendulum-v1/run:initial}; {Pendulum-v1/run:last_quarter}; {Pendulum-v1/run:actors_mean}; "
-        "{Pendulum-v1/run:per_seed@100}; {critic/thesis:spearman@0.1}; {{literal}}"
+        "{Pendulum-v1/run:per_seed@100}; {Pendulum-v1/run:solve_cpu_s}; {critic/thesis:spearman@0.1}; {{literal}}"
     )
     # Sample std (ddof=1) over the development seeds; test seeds only where named
     assert fill(template, figures) == (
         "-200.0 +/- 100.0 on 0-2; -150.0 +/- 70.7; -150.0; -120.0 +/- 14.1; -1000.0 +/- 0.0; -200.0 +/- 141.4; -400.0 +/- 282.8; "
-        "-900.0; 0.54; {literal}"
+        "-900.0; 8 s (1 of 2 seeds); 0.54; {literal}"
     )
 
 
@@ -77,4 +82,4 @@ def test_committed_docs_pages_are_their_templates_filled():
     results_figures = Figures(report.RESULTS, summary)
     for page in report.DOCS_PAGES:
         expected = fill((report.TEMPLATES / "docs" / page).read_text(), results_figures)
-        assert (report.DOCS / page).read_text() == expected, f"docs/guide/{page}: run python -m benchmarks.report"
+        assert (report.DOCS / page).read_text() == expected, f"docs/{page}: run python -m benchmarks.report"
