@@ -2,6 +2,7 @@
 
 import contextlib
 import os
+import secrets
 import shutil
 import signal
 import socket
@@ -37,7 +38,8 @@ TINY = [
 # Ray replaces 127.0.0.1 by the machine's outward address; another loopback address keeps the cluster on this machine
 HOST = "127.0.0.2"
 BUDGET, EVAL_FREQ = 20_000, 2000
-ENV = {**os.environ, "RAY_USAGE_STATS_ENABLED": "0"}
+# Ray 2.61 on requires token authentication on every cluster: one token for this test's nodes and runner
+ENV = {**os.environ, "RAY_USAGE_STATS_ENABLED": "0", "RAY_AUTH_MODE": "token", "RAY_AUTH_TOKEN": secrets.token_hex(32)}
 
 
 def wait_for(done: Callable[[], bool], timeout: float, what: str) -> None:
