@@ -5,7 +5,11 @@ runs:
   - env: Pendulum-v1
     key: pcac
     budget: 1000000
-    first_seed: 100
+    first_seed: 105
+    why: >-
+      Seeds 105-109: the first frozen default (one actor, pcac-norm_warmup-lin_lr1e-3 of defaults-pendulum) ran on
+      100-104 and left two of five seeds near -900; the four actors that replaced it are scored on seeds no choice has
+      seen.
   - env: Pendulum-v1
     key: ss_pcac
     budget: 1000000

@@ -59,7 +59,11 @@ def test_suite_files_keep_the_conventions_of_the_seeds_and_settings():
             # A run of the thesis's settings on a plain key is labelled <key>-thesis
             if spec.conf is not None and not spec.params:
                 assert spec.name.startswith(f"{spec.key}-thesis"), (name, spec.name)
-    assert {spec.first_seed for spec in SUITES["pendulum-pcvf"] + SUITES["halfcheetah"]} == {TEST_SEED}
+    # The headline suites run on test seeds; one that starts past the first test seed says why
+    for spec in SUITES["pendulum-pcvf"] + SUITES["halfcheetah"]:
+        assert spec.first_seed >= TEST_SEED, spec.name
+        if spec.first_seed != TEST_SEED:
+            assert spec.why, spec.name
 
 
 def test_a_run_loads_with_its_defaults_and_params(tmp_path):
