@@ -61,6 +61,7 @@ DOCS_PAGES = (
     "modules/comparing.rst",
     "modules/pssvf.rst",
     "modules/psvf.rst",
+    "modules/pavf.rst",
 )
 # Written beside the main page
 ABLATIONS_PAGE = "RESULTS_ablations.md"
