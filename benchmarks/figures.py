@@ -21,6 +21,7 @@ rows raises a ``KeyError`` naming it, so a page never shows a figure its data do
 """
 
 from pathlib import Path
+from typing import Optional
 
 import numpy as np
 import pandas as pd
@@ -29,6 +30,16 @@ from benchmarks.suites import PENDULUM, TEST_SEED
 
 # The return at which an env counts as solved, for ``solve_cpu_s``
 SOLVED = {PENDULUM: -200.0}
+
+
+def first_reaching(curve: pd.DataFrame, threshold: float) -> Optional[pd.Series]:
+    """
+    :param curve: Learning curve of one seed
+    :param threshold: Return to reach
+    :return: Its first evaluation at or above ``threshold``, None if none is
+    """
+    reached = curve[curve.eval_mean >= threshold]
+    return None if reached.empty else reached.iloc[0]
 
 
 def parse_seeds(text: str) -> list[int]:
@@ -110,8 +121,8 @@ class RunFigure:
             for path in sorted((self.figures.results / self.env / self.label).glob("seed*.csv")):
                 curve = pd.read_csv(path)
                 if statistic == "solve_cpu_s":
-                    reached = curve[curve.eval_mean >= SOLVED[self.env]]
-                    values[int(path.stem[4:])] = float(reached.cpu_s.iloc[0]) if len(reached) else np.nan
+                    first = first_reaching(curve, SOLVED[self.env])
+                    values[int(path.stem[4:])] = np.nan if first is None else float(first.cpu_s)
                 elif statistic == "initial":
                     values[int(path.stem[4:])] = float(curve.eval_mean.iloc[0])
                 elif statistic == "actors_mean":

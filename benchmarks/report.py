@@ -122,7 +122,7 @@ HEADLINE_FLOOR = {(PENDULUM, "pcac"): -400.0, (PENDULUM, "cmp_ss_pcac"): -400.0}
 # The baselines drawn on every learning-curve panel
 REFERENCE_CURVES = ("td3", "ppo")
 # Returns at which the time-to-threshold tables measure each env
-THRESHOLDS = {PENDULUM: (-200.0,), HALFCHEETAH: (1000.0, 2000.0, 3000.0)}
+THRESHOLDS = {PENDULUM: (figures.SOLVED[PENDULUM],), HALFCHEETAH: (1000.0, 2000.0, 3000.0)}
 
 
 def load_summary(results: Path) -> pd.DataFrame:
@@ -514,16 +514,6 @@ def headline(results: Path, test: pd.DataFrame, dev: pd.DataFrame, env: str) -> 
     return "\n".join(lines)
 
 
-def first_reaching(curve: pd.DataFrame, threshold: float) -> Optional[pd.Series]:
-    """
-    :param curve: Learning curve of one seed
-    :param threshold: Return to reach
-    :return: Its first evaluation at or above ``threshold``, None if none is
-    """
-    reached = curve[curve.eval_mean >= threshold]
-    return None if reached.empty else reached.iloc[0]
-
-
 def time_to_threshold(results: Path, summary: pd.DataFrame, env: str, algos: list[str]) -> Optional[str]:
     """
     :param results: Results folder
@@ -544,7 +534,7 @@ def time_to_threshold(results: Path, summary: pd.DataFrame, env: str, algos: lis
             continue
         curves = load_curves(results, env, algo, sorted(rows.seed))
         for threshold in THRESHOLDS[env]:
-            firsts = [first for curve in curves if (first := first_reaching(curve, threshold)) is not None]
+            firsts = [first for curve in curves if (first := figures.first_reaching(curve, threshold)) is not None]
             if not firsts:
                 lines.append(f"| `{algo}` | {threshold:g} | 0 of {len(curves)} | - | - | - |")
                 continue

@@ -19,7 +19,7 @@ pytest.importorskip("rliable", reason="the bench extra is not installed: pip ins
 from rl_zoo3.utils import StoreDict  # noqa: E402
 from stable_baselines3.common.save_util import load_from_pkl  # noqa: E402
 
-from benchmarks import report  # noqa: E402
+from benchmarks import figures, report  # noqa: E402
 from benchmarks.checkpoint import latest_checkpoint, save_checkpoint  # noqa: E402
 from benchmarks.evaluation import CURVE_COLUMNS, TimedEvalCallback  # noqa: E402
 from benchmarks.run import SUMMARY_COLUMNS, Run, append_summary, matched_wall, plan, read_csv, without_threads  # noqa: E402
@@ -428,7 +428,7 @@ def test_report_headline_takes_the_test_seeds_only(tmp_path):
     cpu = {}
     for algo in ("pcac", "td3"):
         curves = report.load_curves(results, "Pendulum-v1", algo, [100, 101, 102])
-        cpu[algo] = float(np.median([report.first_reaching(curve, -200.0).cpu_s for curve in curves]))
+        cpu[algo] = float(np.median([figures.first_reaching(curve, -200.0).cpu_s for curve in curves]))
         line = next(line for line in headline.splitlines() if line.startswith(f"| `{algo}` | -200 |"))
         assert "| 3 of 3 |" in line and f"| {cpu[algo]:.0f} [" in line
     assert headline.count("| `pcac` | -200 |") == 1 and f"| {cpu['pcac'] / cpu['td3']:.2f} |" in headline
