@@ -121,6 +121,11 @@ HEADLINE_TARGETS: dict[tuple[str, str], float] = {
 HEADLINE_FLOOR = {(PENDULUM, "pcac"): -400.0, (PENDULUM, "cmp_ss_pcac"): -400.0}
 # The baselines drawn on every learning-curve panel
 REFERENCE_CURVES = ("td3", "ppo")
+REFERENCE_COLORS = ("black", "dimgrey")
+# The other curves of a panel: tab10 without its grey, which the references use; one figure holds more only in
+# panels
+PANEL_PALETTE = tuple(color for index, color in enumerate(plt.get_cmap("tab10").colors) if index != 7)
+PANEL_CURVES = len(PANEL_PALETTE)
 # Returns at which the time-to-threshold tables measure each env
 THRESHOLDS = {PENDULUM: (figures.SOLVED[PENDULUM],), HALFCHEETAH: (1000.0, 2000.0, 3000.0)}
 
@@ -301,9 +306,48 @@ def mean_curve(curves: list[pd.DataFrame], x: str, column: str) -> tuple[np.ndar
     return xs.mean(axis=0), ys.mean(axis=0), ys.std(axis=0, ddof=1 if len(ys) > 1 else 0)
 
 
+def curve_family(env: str, label: str) -> str:
+    """
+    :param env: Environment id
+    :param label: Run label
+    :return: The panel its curve goes to: ``PCAC``, ``Comparing PCAC``, ``PSSVF / PSVF / PAVF`` or ``zoo baselines``
+    """
+    spec = find_spec(env, label)
+    key = spec.key if spec is not None else label
+    if key not in PCVF_KEYS:
+        return "zoo baselines"
+    if key.startswith("cmp_"):
+        return "Comparing PCAC"
+    return "PCAC" if key.endswith("pcac") else "PSSVF / PSVF / PAVF"
+
+
+def plot_panels(env: str, algos: list[str]) -> list[tuple[str, list[str]]]:
+    """
+    Split the curves of a figure into panels: one panel if they fit one palette, else one per family
+    (:func:`curve_family`), in chunks of at most ``PANEL_CURVES``.
+
+    :param env: Environment id
+    :param algos: Run labels, without the references
+    :return: (panel title, labels) for each panel
+    """
+    if len(algos) <= PANEL_CURVES:
+        return [("", algos)]
+    families: dict[str, list[str]] = {}
+    for algo in algos:
+        families.setdefault(curve_family(env, algo), []).append(algo)
+    panels = []
+    for family, labels in families.items():
+        chunks = [labels[start : start + PANEL_CURVES] for start in range(0, len(labels), PANEL_CURVES)]
+        for number, chunk in enumerate(chunks, 1):
+            panels.append((family if len(chunks) == 1 else f"{family} ({number} of {len(chunks)})", chunk))
+    return panels
+
+
 def plot(results: Path, summary: pd.DataFrame, env: str, algos: list[str], x: str, path: Path, title: str) -> None:
     """
-    Plot each run label's mean +/- std over seeds of the evaluation return.
+    Plot each run label's mean +/- std over seeds of the evaluation return: small multiples by family
+    when the curves do not fit one panel (:func:`plot_panels`), TD3 and PPO on every panel as the
+    reference (black and grey, dotted), zoo baselines dashed, PCVF runs solid, no colour twice in a panel.
 
     :param results: Results folder
     :param summary: Output of :func:`load_summary`
@@ -313,34 +357,50 @@ def plot(results: Path, summary: pd.DataFrame, env: str, algos: list[str], x: st
     :param path: PNG file
     :param title: Plot title
     """
-    figure, axis = plt.subplots(figsize=(10, 5))
+    rows = summary[summary.env == env]
+    references = [algo for algo in REFERENCE_CURVES if algo in set(rows.algo)]
+    panels = plot_panels(env, [algo for algo in algos if algo not in references])
+    n_columns = 1 if len(panels) == 1 else 2
+    n_rows = -(-len(panels) // n_columns)
+    figure, axes = plt.subplots(
+        n_rows,
+        n_columns,
+        figsize=(10 if n_columns == 1 else 14, 5 if n_columns == 1 else 4.2 * n_rows),
+        squeeze=False,
+        sharey=True,
+    )
     ends = []
-    # TD3 and PPO on every panel as the reference, where the summary has them
-    references = [algo for algo in REFERENCE_CURVES if algo not in algos and algo in set(summary[summary.env == env].algo)]
-    shown = [*algos, *references]
-    # One colour per curve (tab10, or tab20 beyond ten); zoo baselines dashed, PCVF runs solid
-    palette = plt.get_cmap("tab10" if len(shown) <= 10 else "tab20").colors
-    for index, algo in enumerate(shown):
-        seeds = sorted(summary[(summary.env == env) & (summary.algo == algo)].seed.tolist())
-        curves = load_curves(results, env, algo, seeds)
-        if not curves:
-            continue
-        xs, mean, std = mean_curve(curves, x, "eval_mean")
-        ends.append(xs[-1])
-        spec = find_spec(env, algo)
-        baseline = (spec.key if spec is not None else algo) not in PCVF_KEYS
-        color = palette[index % len(palette)]
-        label = f"{algo} ({len(curves)} seed{'s' if len(curves) > 1 else ''})"
-        axis.plot(xs, mean, color=color, linestyle="--" if baseline else "-", label=label)
-        axis.fill_between(xs, mean - std, mean + std, color=color, alpha=0.15)
+    for axis, (panel_title, labels) in zip(axes.flat, panels):
+        for index, algo in enumerate([*labels, *references]):
+            curves = load_curves(results, env, algo, sorted(rows[rows.algo == algo].seed.tolist()))
+            if not curves:
+                continue
+            xs, mean, std = mean_curve(curves, x, "eval_mean")
+            ends.append(xs[-1])
+            if algo in references:
+                color, linestyle = REFERENCE_COLORS[REFERENCE_CURVES.index(algo)], ":"
+            else:
+                color, linestyle = PANEL_PALETTE[index], "-" if curve_family(env, algo) != "zoo baselines" else "--"
+            label = f"{algo} ({len(curves)} seed{'s' if len(curves) > 1 else ''})"
+            axis.plot(xs, mean, color=color, linestyle=linestyle, label=label)
+            axis.fill_between(xs, mean - std, mean + std, color=color, alpha=0.12)
+        axis.set_title(panel_title, fontsize=10)
+        axis.grid(alpha=0.3)
+        axis.legend(
+            fontsize=7 if n_columns > 1 else 8,
+            loc="lower right" if n_columns > 1 else "center left",
+            bbox_to_anchor=None if n_columns > 1 else (1.01, 0.5),
+        )
+        axis.set_xlabel("env steps" if x == "env_steps" else "training wall-clock (s, evaluations excluded)")
+    for axis in axes.flat[len(panels) :]:
+        axis.set_visible(False)
     # Budgets from 20k to 2M steps: a log axis (the evaluation at step 0 drops out of it)
     if ends and max(ends) > 20 * min(ends):
-        axis.set_xscale("log")
-    axis.set_xlabel("env steps" if x == "env_steps" else "training wall-clock (s, evaluations excluded)")
-    axis.set_ylabel("evaluation return (deterministic, mean +/- std over seeds)")
-    axis.set_title(title)
-    axis.grid(alpha=0.3)
-    axis.legend(fontsize=8, loc="center left", bbox_to_anchor=(1.01, 0.5))
+        for axis in axes.flat:
+            axis.set_xscale("log")
+    for axis in axes[:, 0]:
+        axis.set_ylabel("evaluation return\n(deterministic, mean +/- std over seeds)")
+    figure.suptitle(title)
     figure.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
     figure.savefig(path, dpi=100)

@@ -510,6 +510,31 @@ def test_report_from_fake_csvs(tmp_path):
             assert f"]({os.path.relpath(png, tmp_path)})" in text
 
 
+def test_crowded_figure_splits_into_family_panels_each_with_the_references(tmp_path, monkeypatch):
+    results = tmp_path / "results"
+    labels = [spec.name for suite in ("pendulum-thesis", "pendulum-baselines") for spec in SUITES[suite]]
+    for algo in labels:
+        append_summary(results / "summary.csv", write_fake_run(results, "Pendulum-v1", algo, 0, [0, 1000, 2000], -300.0))
+    summary = report.load_summary(results)
+    drawn = []
+    monkeypatch.setattr(report.plt, "close", drawn.append)
+    report.plot(results, summary, "Pendulum-v1", labels, "env_steps", tmp_path / "crowded.png", "crowded")
+
+    panels = [axis for axis in drawn[0].axes if axis.get_visible()]
+    assert len(labels) > report.PANEL_CURVES and len(panels) > 1
+    shown = []
+    for axis in panels:
+        names = [line.get_label().split(" (")[0] for line in axis.get_lines()]
+        colors = [line.get_color() for line in axis.get_lines()]
+        assert len(set(colors)) == len(colors)  # no colour twice in a panel
+        assert names[-2:] == list(report.REFERENCE_CURVES)  # TD3 and PPO on every panel
+        assert len({report.curve_family("Pendulum-v1", name) for name in names[:-2]}) <= 1
+        shown += names[:-2]
+    assert sorted(shown) == sorted(set(labels) - set(report.REFERENCE_CURVES))
+    # Few curves: one panel, as before
+    assert report.plot_panels("Pendulum-v1", ["pcac", "ss_pcac", "ddpg"]) == [("", ["pcac", "ss_pcac", "ddpg"])]
+
+
 def test_iqm_interval_brackets_the_point():
     iqm, low, high = report.iqm_interval(np.array([-150.0, -160.0, -170.0, -900.0, -155.0]))
     assert low <= iqm <= high and -170.0 <= iqm <= -150.0
