@@ -32,7 +32,7 @@ import pandas as pd  # noqa: E402
 from arch.bootstrap import IIDBootstrap  # noqa: E402
 from rliable import metrics  # noqa: E402
 
-from benchmarks import figures  # noqa: E402
+from benchmarks import claims, figures  # noqa: E402
 from benchmarks.suites import (  # noqa: E402
     ABLATIONS,
     DESCRIPTIONS,
@@ -742,6 +742,8 @@ def report(results: Path, output: Path, embeddings: Path, docs: Optional[Path] =
                     time_to_threshold=time_to_threshold(results, test, env, algos) or "",
                 )
             )
+    if len(test):
+        sections.append(fill("claims.md", table=claims.claims_table(results, test)))
     for env in envs:
         algos = [
             algo for algo in in_suite_order(env, set(summary[summary.env == env].algo)) if suite_of(env, algo) not in ABLATIONS

@@ -41,6 +41,7 @@ ORDER = (
     "pendulum-pcvf",
     "pendulum-best",
     "pendulum-baselines",
+    "pendulum-actors",
     "halfcheetah",
     "pendulum-thesis",
     "pendulum-baselines-dev",
