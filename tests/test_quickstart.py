@@ -16,7 +16,9 @@ def test_quickstart_trains_prints_evaluation_and_draws_the_curve(tmp_path):
         cwd=tmp_path,
     )
     assert result.stdout.startswith("State PCAC on Pendulum-v1 after 600 steps (seed 0, ")
-    assert re.search(r"evaluation return -?\d+\.\d \+/- \d+\.\d over 1 episodes: (not )?solved \(>= -200\)", result.stdout)
+    assert re.search(
+        r"evaluation return -?\d+\.\d \+/- \d+\.\d over 1 other episodes: (not )?solved \(>= -200\)", result.stdout
+    )
     assert (tmp_path / "m.zip").exists()
     assert (tmp_path / "c.png").read_bytes().startswith(b"\x89PNG")
     # Run outside the repository: the committed TD3 curves are found next to the package
@@ -91,3 +93,32 @@ def test_quickstart_settings_are_the_zoo_entries():
         assert (
             model.policy_kwargs.get("net_arch", dict(pi=[64], vf=[512, 512, 512])) == eval(entry["policy_kwargs"])["net_arch"]
         )
+
+
+def run_in_process(monkeypatch, capsys, tmp_path, *options: str) -> str:
+    import sb3_pcvf.__main__ as quickstart
+
+    # Any evaluation counts as solved, so that a tiny run reaches it
+    monkeypatch.setitem(quickstart.SOLVED, "Pendulum-v1", -1e9)
+    monkeypatch.setattr(sys, "argv", ["sb3_pcvf", *TINY_RUN, "--plot", "", "--save", str(tmp_path / "m"), *options])
+    quickstart.main()
+    return capsys.readouterr().out
+
+
+def test_quickstart_stops_at_the_first_solved_evaluation_and_deploys_its_model(monkeypatch, capsys, tmp_path):
+    out = run_in_process(monkeypatch, capsys, tmp_path, "--stop-when-solved")
+    assert out.startswith("State PCAC on Pendulum-v1 after 200 steps (seed 0, ")
+    assert re.search(r"the model of its best evaluation: -?\d+\.\d at 200 steps\): evaluation return .* over 1 other", out)
+    from sb3_pcvf import PCAC
+
+    assert PCAC.load(tmp_path / "m").num_timesteps == 200
+
+
+def test_quickstart_trains_the_whole_budget_and_deploys_its_best_evaluation(monkeypatch, capsys, tmp_path):
+    out = run_in_process(monkeypatch, capsys, tmp_path)
+    assert out.startswith("State PCAC on Pendulum-v1 after 600 steps (seed 0, ")
+    # The deployed model is the one of the best of the evaluations at 200, 400 and 600 steps
+    best_steps = int(re.search(r"best evaluation: -?\d+\.\d at (\d+) steps", out).group(1))
+    from sb3_pcvf import PCAC
+
+    assert best_steps in (200, 400, 600) and PCAC.load(tmp_path / "m").num_timesteps == best_steps
