@@ -101,3 +101,38 @@ runs:
       critic_learning_rate: "'lin_1e-3'"
     why: >-
       The same with VecNormalize's running statistics, which the frozen statistics are measured against.
+  - label: ss_pcac-norm_warmup-lin_lr1e-3-actors4
+    env: Pendulum-v1
+    key: ss_pcac
+    budget: 1000000
+    conf: thesis/ss_pcac.yml
+    params:
+      normalize_obs: "True"
+      warmup_episodes: "10"
+      normalize_targets: "True"
+      learning_rate: "'lin_1e-3'"
+      n_actors: "4"
+    why: >-
+      Start State PCAC with the State PCAC defaults it ships with, which were carried over untried: their
+      development-seed figure, the reference for the candidate below.
+  - label: ss_pcac-norm_warmup-actors4-cmp_explore
+    env: Pendulum-v1
+    key: ss_pcac
+    budget: 1000000
+    seeds: 3
+    conf: thesis/ss_pcac.yml
+    params:
+      normalize_obs: "True"
+      warmup_episodes: "10"
+      normalize_targets: "True"
+      n_actors: "4"
+      learning_rate: "'lin_1e-4'"
+      critic_learning_rate: "'lin_1e-3'"
+      noise_std: "0.2"
+      epsilon: "0.1"
+      random_policy_prob: "0.1"
+    why: >-
+      The exploration and rates of Comparing Start State PCAC, which learns from the same data (one row per episode):
+      against a start-state critic that sees 200 times fewer targets than a state critic and cannot follow a tenfold
+      actor rate, wider parameter noise, fresh and unperturbed policies to cover the policy space, and an actor ten
+      times slower. Stopped after three seeds: none learned, each below the reference's mean.
