@@ -8,9 +8,9 @@ State PCAC with the exploration of its shipped yml. Training shows a progress ba
 evaluation on a separate env runs every ``--eval-freq`` steps (SB3's ``EvalCallback``), which keeps
 the model of the best one and, with ``--stop-when-solved``, ends training at the first that reaches the
 solved return. That model is then scored on ``--eval-episodes`` episodes of another env, none of which
-chose it. The learning curve is drawn against env steps and against training CPU
-seconds, next to the TD3 runs of the committed benchmark results where the repository's
-``benchmarks/results`` is at hand.
+chose it. The learning curve is drawn against env steps and against training CPU seconds, next to
+the TD3 runs of the committed benchmark results where the repository's ``benchmarks/results`` is at
+hand.
 """
 
 import argparse
@@ -169,6 +169,8 @@ def main() -> None:
             parser.error(f"--{option.replace('_', '-')} must be > 0, got {getattr(args, option)}")
     if args.eval_freq < 0:
         parser.error(f"--eval-freq must be >= 0, got {args.eval_freq}")
+    if args.stop_when_solved and (args.env not in SOLVED or args.eval_freq == 0):
+        parser.error(f"--stop-when-solved needs evaluations (--eval-freq > 0) on an env with a solved return: {list(SOLVED)}")
 
     th.set_num_threads(args.threads)
     name, make_model = ALGORITHMS[args.algo]

@@ -38,7 +38,12 @@ def test_quickstart_shows_a_progress_bar(tmp_path):
 
 @pytest.mark.parametrize(
     "options, message",
-    [(["--timesteps", "0"], "--timesteps must be > 0"), (["--eval-freq", "-1"], "--eval-freq must be >= 0")],
+    [
+        (["--timesteps", "0"], "--timesteps must be > 0"),
+        (["--eval-freq", "-1"], "--eval-freq must be >= 0"),
+        (["--stop-when-solved", "--eval-freq", "0"], "--stop-when-solved needs evaluations (--eval-freq > 0)"),
+        (["--stop-when-solved", "--env", "MountainCarContinuous-v0"], "on an env with a solved return: ['Pendulum-v1']"),
+    ],
 )
 def test_quickstart_rejects_bad_options(tmp_path, options, message):
     result = subprocess.run([sys.executable, "-m", "sb3_pcvf", *options], capture_output=True, text=True, cwd=tmp_path)
