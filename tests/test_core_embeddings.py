@@ -10,9 +10,11 @@ KWARGS = {
     "linear": {"embedding_dim": 7},
     "fingerprint": {"n_probes": 4},
     "random_probes": {"n_probes": 4},
-    "neuron": {"embedding_dim": 5},
+    # 16 units per translation network: with 5, about 1% of random initialisations leave one layer's units
+    # all dead, and the embedding then has no gradient
+    "neuron": {"embedding_dim": 16},
 }
-SIZES = {"flat": POLICY.n_params, "linear": 7, "fingerprint": 8, "random_probes": 8, "neuron": 10}
+SIZES = {"flat": POLICY.n_params, "linear": 7, "fingerprint": 8, "random_probes": 8, "neuron": 32}
 
 
 def permute_hidden_neurons(params: th.Tensor, generator: th.Generator) -> th.Tensor:
@@ -36,6 +38,7 @@ def test_every_embedding_is_tested():
 
 @pytest.mark.parametrize("name", sorted(EMBEDDINGS))
 def test_embedding_shape_and_gradients(name):
+    th.manual_seed(0)
     embedding = make_embedding(name, POLICY, KWARGS[name])
     params = POLICY.init_params(4).requires_grad_(True)
     embeddings = embedding(params)
@@ -101,7 +104,8 @@ def scale_output_layer(params: th.Tensor, factor: float) -> th.Tensor:
 
 @pytest.mark.parametrize("output_translation", [True, False])
 def test_neuron_embedding_translates_the_output_layer_as_the_thesis(output_translation):
-    embedding = make_embedding("neuron", POLICY, {"embedding_dim": 5, "output_translation": output_translation})
+    th.manual_seed(0)
+    embedding = make_embedding("neuron", POLICY, {**KWARGS["neuron"], "output_translation": output_translation})
     assert len(embedding.translations) == (POLICY.n_layers if output_translation else POLICY.n_layers - 1)
     params = POLICY.init_params(8)
     with th.no_grad():
