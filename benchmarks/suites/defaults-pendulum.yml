@@ -3,8 +3,9 @@ description: >-
   Not in the thesis: candidates for working defaults, on the development seeds only (0-4): observation statistics of
   10 warm-up episodes frozen inside the algorithm (`normalize_obs`, `warmup_episodes`) and standardised Monte Carlo
   targets, then a tenfold actor learning rate, its linear decay, and the critic's decay too; and the best Comparing
-  variant of the ablations with the frozen statistics against VecNormalize's running ones. Not headline figures: those
-  come from fresh test seeds once the defaults are frozen.
+  variant of the ablations with the frozen statistics against VecNormalize's running ones; Start State PCAC at the
+  defaults it shares with State PCAC, against Comparing Start State PCAC's exploration and rates. Not headline
+  figures: those come from fresh test seeds once the defaults are frozen.
 runs:
   - label: pcac-norm_warmup
     env: Pendulum-v1
