@@ -12,7 +12,7 @@ BCa bootstrap, the two groups resampled independently). The verdict:
 
 Measures: ``final`` (each seed's last evaluation, the deployed actor), ``curve_mean`` (each seed's mean over all
 its evaluations: the area under its learning curve, higher when it learns sooner), ``actors_mean`` (each seed's
-mean over all its actors at the last evaluation) and ``reevaluated`` (each seed's final model with the actor
+mean over all its actors at the last evaluation) and ``reeval`` (each seed's final model with the actor
 chosen on 10 other episodes, on 100 episodes: :mod:`benchmarks.final_policies`).
 """
 
@@ -23,10 +23,10 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
-from benchmarks.figures import seeds_text
+from benchmarks.figures import Figures, seeds_text
 from benchmarks.suites import HALFCHEETAH, PENDULUM, TEST_SEED
 
-MEASURES = ("final", "curve_mean", "actors_mean", "reevaluated")
+MEASURES = ("final", "curve_mean", "actors_mean", "reeval")
 CONFIDENCE = 0.95
 BOOTSTRAP_RESAMPLES = 5000
 
@@ -74,7 +74,7 @@ CLAIMS = (
             PENDULUM,
             f"{key}-actors16",
             f"{key}-actors1",
-            "reevaluated",
+            "reeval",
         )
         for key in MULTI_ACTOR_KEYS
     ),
@@ -98,31 +98,16 @@ CLAIMS = (
 )
 
 
-def seed_scores(results: Path, summary: pd.DataFrame, env: str, label: str, measure: str) -> pd.Series:
+def seed_scores(figures: Figures, env: str, label: str, measure: str) -> pd.Series:
     """
-    :param results: Results folder (curves, ``final_policies.csv``)
-    :param summary: Summary rows of the test seeds
+    :param figures: The results
     :param env: Environment id
     :param label: Run label
-    :param measure: One of ``MEASURES``
-    :return: The measure of each test seed of ``label`` that finished, indexed by seed
+    :param measure: One of ``MEASURES`` (a statistic of :meth:`benchmarks.figures.RunFigure.per_seed`)
+    :return: The measure of each test seed of ``label``, indexed by seed
     """
-    rows = summary[(summary.env == env) & (summary.algo == label) & (summary.seed >= TEST_SEED)]
-    seeds = sorted(rows.seed)
-    if measure == "final":
-        return rows.set_index("seed").eval_mean.sort_index()
-    if measure == "reevaluated":
-        path = results / "final_policies.csv"
-        if not path.exists():
-            return pd.Series(dtype=float)
-        again = pd.read_csv(path)
-        again = again[(again.env == env) & (again.algo == label) & (again.episodes == 100) & again.seed.isin(seeds)]
-        return again.set_index("seed").eval_mean.sort_index()
-    scores = {}
-    for seed in seeds:
-        curve = pd.read_csv(results / env / label / f"seed{seed}.csv")
-        scores[seed] = curve.eval_mean.mean() if measure == "curve_mean" else curve.actors_mean.iloc[-1]
-    return pd.Series(scores, dtype=float)
+    scores = figures[f"{env}/{label}"].per_seed(measure)
+    return scores[scores.index >= TEST_SEED].sort_index()
 
 
 def difference_interval(better: np.ndarray, worse: np.ndarray) -> tuple[float, float, float]:
@@ -165,13 +150,14 @@ def claims_table(results: Path, summary: pd.DataFrame) -> str:
     :return: One markdown row per claim of ``CLAIMS``: the two labels' means and seeds, the difference with its
         interval, and the verdict
     """
+    figures = Figures(results, summary)
     header = ["claim", "thesis", "env", "measure", "claimed better", "compared with", "difference [95% CI]", "verdict"]
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     for claim in CLAIMS:
         sides = []
         scores = []
         for label in (claim.better, claim.worse):
-            values = seed_scores(results, summary, claim.env, label, claim.measure)
+            values = seed_scores(figures, claim.env, label, claim.measure)
             scores.append(values.to_numpy(dtype=float))
             shown = f"{values.mean():.1f} (seeds {seeds_text(list(values.index))})" if len(values) else "not run"
             sides.append(f"`{label}`: {shown}")

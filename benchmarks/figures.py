@@ -20,6 +20,7 @@ those below ``TEST_SEED``; a figure over test seeds names them (``final@100-104`
 rows raises a ``KeyError`` naming it, so a page never shows a figure its data does not hold.
 """
 
+from functools import cached_property
 from pathlib import Path
 from typing import Optional
 
@@ -104,8 +105,8 @@ class RunFigure:
 
     def per_seed(self, statistic: str) -> pd.Series:
         """
-        :param statistic: ``final``, ``reeval``, ``initial``, ``last_quarter``, ``actors_mean``, ``solve_cpu_s``, ``seeds``
-            or ``per_seed``
+        :param statistic: ``final``, ``reeval``, ``initial``, ``last_quarter``, ``curve_mean`` (the mean over all
+            evaluations), ``actors_mean``, ``solve_cpu_s``, ``seeds`` or ``per_seed``
         :return: The statistic of each seed, indexed by seed
         """
         if statistic in ("final", "seeds", "per_seed"):
@@ -116,7 +117,7 @@ class RunFigure:
             rows = self.figures.final_policies
             rows = rows[(rows.env == self.env) & (rows.algo == self.label)]
             return rows.set_index("seed").eval_mean
-        if statistic in ("initial", "last_quarter", "actors_mean", "solve_cpu_s"):
+        if statistic in ("initial", "last_quarter", "curve_mean", "actors_mean", "solve_cpu_s"):
             values = {}
             for path in sorted((self.figures.results / self.env / self.label).glob("seed*.csv")):
                 curve = pd.read_csv(path)
@@ -127,6 +128,8 @@ class RunFigure:
                     values[int(path.stem[4:])] = float(curve.eval_mean.iloc[0])
                 elif statistic == "actors_mean":
                     values[int(path.stem[4:])] = float(curve.actors_mean.iloc[-1])
+                elif statistic == "curve_mean":
+                    values[int(path.stem[4:])] = float(curve.eval_mean.mean())
                 else:
                     late = curve[curve.env_steps >= 0.75 * curve.env_steps.iloc[-1]]
                     values[int(path.stem[4:])] = float(late.eval_mean.mean())
@@ -167,8 +170,17 @@ class Figures:
     def __init__(self, results: Path, summary: pd.DataFrame) -> None:
         self.results = results
         self.summary = summary
-        self.final_policies = pd.read_csv(results / "final_policies.csv")
-        self.critic_diagnostics = pd.read_csv(results / "critic_diagnostics.csv")
+
+    @cached_property
+    def final_policies(self) -> pd.DataFrame:
+        """``final_policies.csv``, read when a figure first needs it (no rows before any re-evaluation)."""
+        path = self.results / "final_policies.csv"
+        return pd.read_csv(path) if path.exists() else pd.DataFrame(columns=["env", "algo", "seed", "eval_mean"])
+
+    @cached_property
+    def critic_diagnostics(self) -> pd.DataFrame:
+        """``critic_diagnostics.csv``, read when a figure first needs it."""
+        return pd.read_csv(self.results / "critic_diagnostics.csv")
 
     def __getitem__(self, key: str) -> object:
         if key.startswith("critic/"):

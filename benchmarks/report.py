@@ -369,10 +369,12 @@ def plot(results: Path, summary: pd.DataFrame, env: str, algos: list[str], x: st
         squeeze=False,
         sharey=True,
     )
+    # Each label's curves read once, the references' drawn on every panel
+    curves_of = {algo: load_curves(results, env, algo, sorted(rows[rows.algo == algo].seed)) for algo in {*algos, *references}}
     ends = []
     for axis, (panel_title, labels) in zip(axes.flat, panels):
         for index, algo in enumerate([*labels, *references]):
-            curves = load_curves(results, env, algo, sorted(rows[rows.algo == algo].seed.tolist()))
+            curves = curves_of[algo]
             if not curves:
                 continue
             xs, mean, std = mean_curve(curves, x, "eval_mean")

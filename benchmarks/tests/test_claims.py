@@ -8,6 +8,7 @@ import pytest
 
 from benchmarks import claims
 from benchmarks.claims import Claim, claims_table, difference_interval, seed_scores, verdict
+from benchmarks.figures import Figures
 
 PENDULUM = "Pendulum-v1"
 
@@ -30,11 +31,11 @@ def write_runs(results: Path, finals: dict[str, dict[int, float]]) -> pd.DataFra
 
 
 def test_each_measure_reads_its_own_figure_of_the_test_seeds_only(tmp_path):
-    summary = write_runs(tmp_path, {"a": {0: -100.0, 100: -200.0, 101: -300.0}})
-    assert seed_scores(tmp_path, summary, PENDULUM, "a", "final").to_dict() == {100: -200.0, 101: -300.0}
-    assert seed_scores(tmp_path, summary, PENDULUM, "a", "reevaluated").to_dict() == {100: -190.0, 101: -290.0}
-    assert seed_scores(tmp_path, summary, PENDULUM, "a", "actors_mean").to_dict() == {100: -300.0, 101: -400.0}
-    area = seed_scores(tmp_path, summary, PENDULUM, "a", "curve_mean")
+    figures = Figures(tmp_path, write_runs(tmp_path, {"a": {0: -100.0, 100: -200.0, 101: -300.0}}))
+    assert seed_scores(figures, PENDULUM, "a", "final").to_dict() == {100: -200.0, 101: -300.0}
+    assert seed_scores(figures, PENDULUM, "a", "reeval").to_dict() == {100: -190.0, 101: -290.0}
+    assert seed_scores(figures, PENDULUM, "a", "actors_mean").to_dict() == {100: -300.0, 101: -400.0}
+    area = seed_scores(figures, PENDULUM, "a", "curve_mean")
     assert area[100] == pytest.approx(np.linspace(-1500.0, -200.0, 5).mean())
 
 
