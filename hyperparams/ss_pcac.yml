@@ -34,6 +34,7 @@ HalfCheetah-v5:
   n_timesteps: !!float 3e6
   policy: 'MlpPolicy'
   env_kwargs: {max_episode_steps: 300}
+  train_freq: [1, "episode"]
   embedding: 'fingerprint'
   embedding_kwargs: {n_probes: 200}
   policy_kwargs: "dict(net_arch=dict(pi=[128, 128], vf=[1024, 1024, 1024]))"

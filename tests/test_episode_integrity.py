@@ -18,6 +18,7 @@ TINY = dict(
     embedding_kwargs=dict(n_probes=2),
     critic_steps=1,
     actor_steps=1,
+    train_freq=(1, "episode"),
 )
 
 

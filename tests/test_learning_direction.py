@@ -11,12 +11,19 @@ import torch.nn.functional as F
 from gymnasium import spaces
 from gymnasium.wrappers import TimeLimit
 from stable_baselines3.common.logger import Logger
+from stable_baselines3.common.type_aliases import TrainFreq, TrainFrequencyUnit
 
 from sb3_pcvf import PAVF, PCAC, PSSVF, PSVF, ComparingPCAC, NStepPCAC
 from sb3_pcvf.pcac import BootstrappedPCAC
 
+# One training phase per finished rollout, so that the counts below are per episode (N-step: per segment)
 TINY = dict(
-    normalize_obs=False, warmup_episodes=0, policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16])), critic_steps=2, actor_steps=2
+    normalize_obs=False,
+    warmup_episodes=0,
+    policy_kwargs=dict(net_arch=dict(pi=[8], vf=[16])),
+    critic_steps=2,
+    actor_steps=2,
+    train_freq=(1, "episode"),
 )
 PROBES = dict(embedding_kwargs=dict(n_probes=4))
 CONFIGS = {
@@ -253,6 +260,45 @@ def test_optimizers_take_the_configured_number_of_steps(name):
     model.train()
     assert critic_counter[0] == 3 * (n_rollouts + 1)
     assert [counter[0] for counter in actor_counters] == [2 * (n_rollouts + 1)] * 2
+
+
+@pytest.mark.parametrize("name", sorted(CONFIGS))
+@pytest.mark.parametrize(
+    "train_freq, phases, nstep_phases",
+    # 4 episodes of 5 steps (N-step: 12 segments): every 10 env steps, every 2 rollouts, every 3 env steps
+    [(10, 2, 2), ((2, "episode"), 2, 6), ((3, "step"), 6, 6)],
+)
+def test_train_freq_counts_env_steps_or_rollouts(name, train_freq, phases, nstep_phases):
+    """A training phase for every train_freq env steps, or rollouts, stored; phases run as rollouts finish."""
+    env, _ = episodes_of_five()
+    model = make_model(name, env, critic_steps=1, actor_steps=1, train_freq=train_freq)
+    critic_counter = count_steps(model.policy.critic.optimizer)
+    model.learn(20)
+    assert critic_counter[0] == (nstep_phases if name == "nstep" else phases)
+
+
+def test_train_freq_starts_counting_with_the_rollout_that_ends_the_warm_up():
+    env, _ = episodes_of_five()
+    model = make_model("pcac_state", env, critic_steps=1, actor_steps=1, warmup_episodes=2, train_freq=10)
+    critic_counter = count_steps(model.policy.critic.optimizer)
+    # Episodes 2 to 6 count: 25 steps, two phases, 5 steps carried over to the next phase
+    model.learn(30)
+    assert critic_counter[0] == 2 and model._collected_since_training == 5
+
+
+@pytest.mark.parametrize("algo_class", [PCAC, PSSVF, PSVF, PAVF, ComparingPCAC])
+def test_default_train_freq_is_a_phase_every_200_env_steps(algo_class):
+    """Per episode on Pendulum-v1, where the defaults were chosen; as many gradient steps per env step on shorter episodes."""
+    env, _ = episodes_of_five()
+    model = algo_class("MlpPolicy", env, **{**TINY, "train_freq": 200}, seed=0)
+    assert algo_class("MlpPolicy", env).train_freq == TrainFreq(200, TrainFrequencyUnit.STEP)
+    critic_counter = count_steps(model.policy.critic.optimizer)
+    model.learn(400)
+    assert critic_counter[0] == 2 * model.critic_steps
+
+
+def test_nstep_default_train_freq_is_a_phase_per_segment():
+    assert NStepPCAC("MlpPolicy", episodes_of_five()[0]).train_freq == TrainFreq(1, TrainFrequencyUnit.EPISODE)
 
 
 @pytest.mark.parametrize("name", sorted(CONFIGS))

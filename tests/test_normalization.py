@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 import torch as th
 from stable_baselines3.common.env_util import make_vec_env
+from stable_baselines3.common.type_aliases import TrainFreq, TrainFrequencyUnit
 
 from sb3_pcvf import PAVF, PCAC, ComparingPCAC, NStepPCAC
 from sb3_pcvf.common.functional_policy import FunctionalPolicy
@@ -131,7 +132,14 @@ def as_saved_by_0_1_0(path, destination, embedding_kwargs_dropped=()):
     with zipfile.ZipFile(path) as archive:
         files = {name: archive.read(name) for name in archive.namelist()}
     data = json.loads(files["data"])
-    for name in ("normalize_obs", "warmup_episodes", "_warmup_episodes_done", "_algorithm_name"):
+    for name in (
+        "normalize_obs",
+        "warmup_episodes",
+        "_warmup_episodes_done",
+        "_algorithm_name",
+        "train_freq",
+        "_collected_since_training",
+    ):
         del data[name]
     for name in embedding_kwargs_dropped:
         del data["embedding_kwargs"][name]
@@ -148,6 +156,8 @@ def test_models_saved_before_the_options_load_as_they_trained(tmp_path):
     as_saved_by_0_1_0(tmp_path / "model.zip", tmp_path / "old.zip")
     loaded = PCAC.load(tmp_path / "old.zip")
     assert loaded.normalize_obs is False and loaded.policy.obs_normalizer is None
+    # It trained with a phase after every episode
+    assert loaded.train_freq == TrainFreq(1, TrainFrequencyUnit.EPISODE) and loaded._collected_since_training == 0
     obs = np.stack([model.observation_space.sample() for _ in range(4)])
     np.testing.assert_array_equal(loaded.predict(obs)[0], model.predict(obs)[0])
 

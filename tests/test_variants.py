@@ -95,7 +95,9 @@ def test_learn_early_terminating_env(name):
     model.learn(300)
     lengths = [info["l"] for info in model.ep_info_buffer]
     assert len(lengths) > 1 and max(lengths) < 300
-    assert model.replay_buffer.n_policies == model._n_updates == len(lengths)
+    assert model.replay_buffer.n_policies == len(lengths)
+    # A training phase per segment for N-step; the others train every 200 env steps, however short the episodes
+    assert model._n_updates == (len(lengths) if isinstance(model, NStepPCAC) else sum(lengths) // 200)
     assert model.replay_buffer.size() == sum(rows_per_rollout(model, length) for length in lengths)
     if isinstance(model, NStepPCAC):
         # Every episode ended in a true terminal: nothing to bootstrap

@@ -32,6 +32,7 @@ HalfCheetah-v5:
   n_timesteps: !!float 3e7
   policy: 'MlpPolicy'
   env_kwargs: {max_episode_steps: 300}
+  train_freq: [1, "episode"]
   value_input: 'state'
   embedding: 'flat'
   policy_kwargs: "dict(net_arch=dict(pi=[64, 64], vf=[512, 512, 512]))"

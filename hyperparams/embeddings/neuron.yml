@@ -33,6 +33,7 @@ HalfCheetah-v5:
   n_timesteps: !!float 3e7
   policy: 'MlpPolicy'
   env_kwargs: {max_episode_steps: 300}
+  train_freq: [1, "episode"]
   value_input: 'state'
   embedding: 'neuron'
   embedding_kwargs: {embedding_dim: 92}

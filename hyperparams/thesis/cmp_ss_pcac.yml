@@ -37,6 +37,7 @@ HalfCheetah-v5:
   n_timesteps: !!float 15e6
   policy: 'MlpPolicy'
   env_kwargs: {max_episode_steps: 300}
+  train_freq: [1, "episode"]
   symmetric: False
   margin: 0.0
   actor_loss: 'logit'

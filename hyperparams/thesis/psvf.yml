@@ -32,6 +32,7 @@ HalfCheetah-v5:
   n_timesteps: !!float 15e6
   policy: 'MlpPolicy'
   env_kwargs: {max_episode_steps: 300}
+  train_freq: [1, "episode"]
   embedding: 'flat'
   policy_kwargs: "dict(net_arch=dict(pi=[128, 128], vf=[1024, 1024, 1024]))"
   noise_std: 0.5

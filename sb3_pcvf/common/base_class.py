@@ -23,7 +23,7 @@ from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.evaluation import evaluate_policy
 from stable_baselines3.common.monitor import Monitor
 from stable_baselines3.common.save_util import load_from_pkl, save_to_pkl
-from stable_baselines3.common.type_aliases import GymEnv, MaybeCallback, Schedule
+from stable_baselines3.common.type_aliases import GymEnv, MaybeCallback, Schedule, TrainFreq, TrainFrequencyUnit
 from stable_baselines3.common.utils import FloatSchedule, safe_mean, update_learning_rate
 from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv, VecNormalize
 
@@ -32,13 +32,19 @@ from sb3_pcvf.common.cpu import configure_cpu_for_training
 from sb3_pcvf.common.exploration import NoiseStd, ParameterExplorer, check_exploration_options
 from sb3_pcvf.common.policies import FlatActor, PCVFPolicy
 from sb3_pcvf.common.save_util import atomic_write, check_saved_class
-from sb3_pcvf.common.validation import check_choice, check_non_negative, check_positive
+from sb3_pcvf.common.validation import as_train_freq, check_choice, check_non_negative, check_positive
 
 SelfBasePCVF = TypeVar("SelfBasePCVF", bound="BasePCVF")
 
 REPLAY_SAMPLINGS = ("uniform", "recency")
 # Options added after models were first saved, with the value that reproduces the older behaviour
-OPTIONS_ADDED_SINCE = {"normalize_obs": False, "warmup_episodes": 0, "_warmup_episodes_done": 0}
+OPTIONS_ADDED_SINCE = {
+    "normalize_obs": False,
+    "warmup_episodes": 0,
+    "_warmup_episodes_done": 0,
+    "train_freq": TrainFreq(1, TrainFrequencyUnit.EPISODE),
+    "_collected_since_training": 0,
+}
 
 
 def options_of_older_save(data: dict[str, Any]) -> dict[str, Any]:
@@ -103,7 +109,8 @@ class BasePCVF(BaseAlgorithm):
     the VecEnv runs its own exploration policy, made by parameter noise from an actor chosen uniformly
     for each episode. When a policy's turn ends (its episode ends, or after ``_segment_length()`` steps
     for N-step variants), its :class:`Rollout` goes to ``_store_rollout`` (targets, replay buffer) and
-    ``train`` runs (``critic_steps`` and ``actor_steps`` gradient steps), then the env gets a new
+    training phases follow (``train``: ``critic_steps`` and ``actor_steps`` gradient steps), one for every
+    ``train_freq`` env steps (or rollouts) stored since the last phase, then the env gets a new
     exploration policy.
 
     Every stored rollout is exactly one env episode, or one segment of one episode. ``learn`` cannot
@@ -133,8 +140,13 @@ class BasePCVF(BaseAlgorithm):
     :param critic_learning_rate: Critic learning rate, embedding included (float or schedule)
     :param buffer_size: Maximum number of replay rows
     :param batch_size: Minibatch size of every gradient step
-    :param critic_steps: Critic gradient steps per finished exploration policy
-    :param actor_steps: Actor gradient steps per finished exploration policy
+    :param critic_steps: Critic gradient steps per training phase
+    :param actor_steps: Actor gradient steps per training phase
+    :param train_freq: How often a training phase runs, as in SB3's off-policy algorithms: every
+        ``train_freq`` env steps (an ``int``, or ``(n, "step")``), or every ``n`` finished rollouts
+        (``(n, "episode")``: episodes, or segments for N-step variants). Phases run when rollouts finish,
+        as many as the steps (or rollouts) stored since the last one hold; the rollout that ends the
+        warm-up counts, the earlier warm-up ones do not
     :param gamma: Discount factor
     :param noise_std: Standard deviation of the parameter noise of exploration policies, or a range
         ``(low, high)`` to draw it from log-uniformly for each exploration policy
@@ -176,6 +188,7 @@ class BasePCVF(BaseAlgorithm):
         epsilon: float,
         random_policy_prob: float,
         n_actors: int = 1,
+        train_freq: Union[int, tuple[int, str]] = (1, "episode"),
         normalize_obs: bool = False,
         warmup_episodes: int = 0,
         replay_sampling: str = "uniform",
@@ -219,6 +232,9 @@ class BasePCVF(BaseAlgorithm):
         self.batch_size = batch_size
         self.critic_steps = critic_steps
         self.actor_steps = actor_steps
+        self.train_freq = as_train_freq(train_freq)
+        # Env steps (or rollouts) stored since the last training phase, in train_freq's unit
+        self._collected_since_training = 0
         self.gamma = gamma
         self.noise_std = noise_std
         self.epsilon = epsilon
@@ -707,16 +723,32 @@ class BasePCVF(BaseAlgorithm):
         self._update_current_progress_remaining(self.num_timesteps, self._total_timesteps)
         if not finished:
             return continue_training
-        train = continue_training and not self.in_warmup
-        if train:
+        phases = 0
+        if continue_training and not self.in_warmup:
+            phases = self._training_phases([len(self._env_rollouts[index].rewards) for index in finished])
+        if phases:
             callback.on_rollout_end()
-        for index in finished:
-            if train:
+            for _ in range(phases):
                 self.train()
+        for index in finished:
             self._next_env_rollout(index, bool(dones[index]), log_interval)
-        if train:
+        if phases:
             callback.on_rollout_start()
         return continue_training
+
+    def _training_phases(self, rollout_lengths: list[int]) -> int:
+        """
+        Count rollouts just stored towards ``train_freq``.
+
+        :param rollout_lengths: Steps of each rollout that finished on this env step
+        :return: The training phases due now
+        """
+        if self.train_freq.unit == TrainFrequencyUnit.STEP:
+            self._collected_since_training += sum(rollout_lengths)
+        else:
+            self._collected_since_training += len(rollout_lengths)
+        phases, self._collected_since_training = divmod(self._collected_since_training, self.train_freq.frequency)
+        return phases
 
     def _store_env_rollout(self, env_index: int, final_obs: np.ndarray, terminated: bool, episode_end: bool) -> None:
         """

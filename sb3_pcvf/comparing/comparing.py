@@ -14,6 +14,7 @@ from sb3_pcvf.common.exploration import NoiseStd
 from sb3_pcvf.common.validation import check_choice
 from sb3_pcvf.comparing.policies import ComparingPolicy
 from sb3_pcvf.pcac import PCAC
+from sb3_pcvf.pcac.pcac import DEFAULT_TRAIN_FREQ
 
 COMPARING_VALUE_INPUTS = ("state", "start_state")
 ACTOR_LOSSES = ("logit", "bce")
@@ -85,8 +86,10 @@ class ComparingPCAC(PCAC):
         decayed linearly from 1e-3 to 0)
     :param buffer_size: Maximum number of replay rows (transitions; episodes for ``"start_state"``)
     :param batch_size: Rows per gradient step (``batch_size // 2`` pairs per critic step; >= 2)
-    :param critic_steps: Critic gradient steps per finished exploration episode
-    :param actor_steps: Actor gradient steps per finished exploration episode
+    :param critic_steps: Critic gradient steps per training phase
+    :param actor_steps: Actor gradient steps per training phase
+    :param train_freq: A training phase every ``train_freq`` env steps (by default 200), or ``(n, "episode")``:
+        every ``n`` finished exploration episodes
     :param gamma: Discount factor of the Monte Carlo returns
     :param noise_std: Standard deviation of the parameter noise, or a range ``(low, high)`` to draw
         it from log-uniformly for each exploration policy
@@ -134,6 +137,7 @@ class ComparingPCAC(PCAC):
         epsilon: float = 0.1,
         random_policy_prob: float = 0.1,
         n_actors: int = 1,
+        train_freq: Union[int, tuple[int, str]] = DEFAULT_TRAIN_FREQ,
         normalize_obs: bool = True,
         warmup_episodes: int = 10,
         replay_sampling: str = "uniform",
@@ -173,6 +177,7 @@ class ComparingPCAC(PCAC):
             epsilon=epsilon,
             random_policy_prob=random_policy_prob,
             n_actors=n_actors,
+            train_freq=train_freq,
             normalize_obs=normalize_obs,
             warmup_episodes=warmup_episodes,
             replay_sampling=replay_sampling,
@@ -270,8 +275,10 @@ class ComparingStartStatePCAC(ComparingPCAC):
         decayed linearly from 1e-3 to 0)
     :param buffer_size: Maximum number of replay rows (episodes)
     :param batch_size: Rows per gradient step (``batch_size // 2`` pairs per critic step; >= 2)
-    :param critic_steps: Critic gradient steps per finished exploration episode
-    :param actor_steps: Actor gradient steps per finished exploration episode
+    :param critic_steps: Critic gradient steps per training phase
+    :param actor_steps: Actor gradient steps per training phase
+    :param train_freq: A training phase every ``train_freq`` env steps (by default 200), or ``(n, "episode")``:
+        every ``n`` finished exploration episodes
     :param gamma: Discount factor of the Monte Carlo returns
     :param noise_std: Standard deviation of the parameter noise, or a range ``(low, high)`` to draw
         it from log-uniformly for each exploration policy
@@ -314,6 +321,7 @@ class ComparingStartStatePCAC(ComparingPCAC):
         epsilon: float = 0.1,
         random_policy_prob: float = 0.1,
         n_actors: int = 1,
+        train_freq: Union[int, tuple[int, str]] = DEFAULT_TRAIN_FREQ,
         normalize_obs: bool = True,
         warmup_episodes: int = 10,
         replay_sampling: str = "uniform",
@@ -351,6 +359,7 @@ class ComparingStartStatePCAC(ComparingPCAC):
             epsilon=epsilon,
             random_policy_prob=random_policy_prob,
             n_actors=n_actors,
+            train_freq=train_freq,
             normalize_obs=normalize_obs,
             warmup_episodes=warmup_episodes,
             replay_sampling=replay_sampling,

@@ -51,8 +51,10 @@ class NStepPCAC(BootstrappedPCAC):
     :param critic_learning_rate: Critic learning rate, embedding included (float or schedule)
     :param buffer_size: Maximum number of replay rows (segments)
     :param batch_size: Minibatch size
-    :param critic_steps: Critic gradient steps per finished segment
-    :param actor_steps: Actor gradient steps per finished segment
+    :param critic_steps: Critic gradient steps per training phase
+    :param actor_steps: Actor gradient steps per training phase
+    :param train_freq: A training phase after every finished segment (by default ``(1, "episode")``), or every
+        ``train_freq`` env steps (an ``int``)
     :param gamma: Discount factor
     :param tau: Polyak coefficient of the target critic, applied after every critic gradient step; 1: no target critic
     :param noise_std: Standard deviation of the parameter noise, or a range ``(low, high)`` to draw
@@ -94,6 +96,7 @@ class NStepPCAC(BootstrappedPCAC):
         epsilon: float = 0.0,
         random_policy_prob: float = 0.0,
         n_actors: int = 1,
+        train_freq: Union[int, tuple[int, str]] = (1, "episode"),
         normalize_obs: bool = True,
         warmup_episodes: int = 10,
         replay_sampling: str = "uniform",
@@ -126,6 +129,7 @@ class NStepPCAC(BootstrappedPCAC):
             epsilon=epsilon,
             random_policy_prob=random_policy_prob,
             n_actors=n_actors,
+            train_freq=train_freq,
             normalize_obs=normalize_obs,
             warmup_episodes=warmup_episodes,
             replay_sampling=replay_sampling,

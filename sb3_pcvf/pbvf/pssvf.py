@@ -8,6 +8,7 @@ from stable_baselines3.common.type_aliases import GymEnv, Schedule
 from sb3_pcvf.common.exploration import NoiseStd
 from sb3_pcvf.common.policies import PCVFPolicy
 from sb3_pcvf.pcac import PCAC
+from sb3_pcvf.pcac.pcac import DEFAULT_TRAIN_FREQ
 
 
 class PSSVF(PCAC):
@@ -30,8 +31,10 @@ class PSSVF(PCAC):
     :param critic_learning_rate: Critic learning rate, embedding included (float or schedule)
     :param buffer_size: Maximum number of replay rows (episodes)
     :param batch_size: Minibatch size
-    :param critic_steps: Critic gradient steps per finished exploration episode
-    :param actor_steps: Actor gradient steps per finished exploration episode
+    :param critic_steps: Critic gradient steps per training phase
+    :param actor_steps: Actor gradient steps per training phase
+    :param train_freq: A training phase every ``train_freq`` env steps (by default 200), or ``(n, "episode")``:
+        every ``n`` finished exploration episodes
     :param gamma: Discount factor of the episode return
     :param noise_std: Standard deviation of the parameter noise, or a range ``(low, high)`` to draw
         it from log-uniformly for each exploration policy
@@ -71,6 +74,7 @@ class PSSVF(PCAC):
         epsilon: float = 0.0,
         random_policy_prob: float = 0.0,
         n_actors: int = 1,
+        train_freq: Union[int, tuple[int, str]] = DEFAULT_TRAIN_FREQ,
         normalize_obs: bool = True,
         warmup_episodes: int = 10,
         normalize_targets: bool = True,
@@ -101,6 +105,7 @@ class PSSVF(PCAC):
             epsilon=epsilon,
             random_policy_prob=random_policy_prob,
             n_actors=n_actors,
+            train_freq=train_freq,
             normalize_obs=normalize_obs,
             warmup_episodes=warmup_episodes,
             normalize_targets=normalize_targets,

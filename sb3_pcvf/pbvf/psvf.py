@@ -7,6 +7,7 @@ from stable_baselines3.common.type_aliases import GymEnv, Schedule
 
 from sb3_pcvf.common.exploration import NoiseStd
 from sb3_pcvf.pcac import BootstrappedPCAC, BootstrappedPolicy
+from sb3_pcvf.pcac.pcac import DEFAULT_TRAIN_FREQ
 
 
 class PSVF(BootstrappedPCAC):
@@ -30,8 +31,10 @@ class PSVF(BootstrappedPCAC):
     :param critic_learning_rate: Critic learning rate, embedding included (float or schedule)
     :param buffer_size: Maximum number of replay rows (transitions)
     :param batch_size: Minibatch size
-    :param critic_steps: Critic gradient steps per finished exploration episode
-    :param actor_steps: Actor gradient steps per finished exploration episode
+    :param critic_steps: Critic gradient steps per training phase
+    :param actor_steps: Actor gradient steps per training phase
+    :param train_freq: A training phase every ``train_freq`` env steps (by default 200), or ``(n, "episode")``:
+        every ``n`` finished exploration episodes
     :param gamma: Discount factor
     :param tau: Polyak coefficient of a target critic, applied after every critic gradient step; 1: no target critic
     :param noise_std: Standard deviation of the parameter noise, or a range ``(low, high)`` to draw
@@ -72,6 +75,7 @@ class PSVF(BootstrappedPCAC):
         epsilon: float = 0.0,
         random_policy_prob: float = 0.0,
         n_actors: int = 1,
+        train_freq: Union[int, tuple[int, str]] = DEFAULT_TRAIN_FREQ,
         normalize_obs: bool = True,
         warmup_episodes: int = 10,
         replay_sampling: str = "uniform",
@@ -102,6 +106,7 @@ class PSVF(BootstrappedPCAC):
             epsilon=epsilon,
             random_policy_prob=random_policy_prob,
             n_actors=n_actors,
+            train_freq=train_freq,
             normalize_obs=normalize_obs,
             warmup_episodes=warmup_episodes,
             replay_sampling=replay_sampling,
@@ -140,8 +145,10 @@ class PAVF(BootstrappedPCAC):
     :param critic_learning_rate: Critic learning rate, embedding included (float or schedule)
     :param buffer_size: Maximum number of replay rows (transitions)
     :param batch_size: Minibatch size
-    :param critic_steps: Critic gradient steps per finished exploration episode
-    :param actor_steps: Actor gradient steps per finished exploration episode
+    :param critic_steps: Critic gradient steps per training phase
+    :param actor_steps: Actor gradient steps per training phase
+    :param train_freq: A training phase every ``train_freq`` env steps (by default 200), or ``(n, "episode")``:
+        every ``n`` finished exploration episodes
     :param gamma: Discount factor
     :param tau: Polyak coefficient of a target critic, applied after every critic gradient step; 1: no target critic
     :param noise_std: Standard deviation of the parameter noise, or a range ``(low, high)`` to draw
@@ -182,6 +189,7 @@ class PAVF(BootstrappedPCAC):
         epsilon: float = 0.0,
         random_policy_prob: float = 0.0,
         n_actors: int = 1,
+        train_freq: Union[int, tuple[int, str]] = DEFAULT_TRAIN_FREQ,
         normalize_obs: bool = True,
         warmup_episodes: int = 10,
         replay_sampling: str = "uniform",
@@ -212,6 +220,7 @@ class PAVF(BootstrappedPCAC):
             epsilon=epsilon,
             random_policy_prob=random_policy_prob,
             n_actors=n_actors,
+            train_freq=train_freq,
             normalize_obs=normalize_obs,
             warmup_episodes=warmup_episodes,
             replay_sampling=replay_sampling,

@@ -20,6 +20,9 @@ from sb3_pcvf.embeddings import check_embedding
 
 # The actor's default learning rate: decayed linearly from 1e-3 to 0 over the learn() budget
 DEFAULT_LEARNING_RATE = LinearSchedule(1e-3, 0.0, 1.0)
+# A training phase every 200 env steps: one per episode on Pendulum-v1, where the defaults were chosen, and the
+# same number of gradient steps per env step on tasks whose episodes are shorter or end early
+DEFAULT_TRAIN_FREQ = 200
 # Four actors share the critic by default, so that a run whose single actor would settle in a poor local optimum
 # still deploys one that learned (thesis 5.3)
 DEFAULT_N_ACTORS = 4
@@ -59,8 +62,10 @@ class PCAC(BasePCVF):
     :param critic_learning_rate: Critic learning rate, embedding included (float or schedule)
     :param buffer_size: Maximum number of replay rows (transitions; episodes for ``"start_state"``)
     :param batch_size: Minibatch size
-    :param critic_steps: Critic gradient steps per finished exploration episode
-    :param actor_steps: Actor gradient steps per finished exploration episode
+    :param critic_steps: Critic gradient steps per training phase
+    :param actor_steps: Actor gradient steps per training phase
+    :param train_freq: A training phase every ``train_freq`` env steps (by default 200), or ``(n, "episode")``:
+        every ``n`` finished exploration episodes
     :param gamma: Discount factor of the Monte Carlo returns
     :param noise_std: Standard deviation of the parameter noise, or a range ``(low, high)`` to draw
         it from log-uniformly for each exploration policy
@@ -108,6 +113,7 @@ class PCAC(BasePCVF):
         epsilon: float = 0.0,
         random_policy_prob: float = 0.0,
         n_actors: int = DEFAULT_N_ACTORS,
+        train_freq: Union[int, tuple[int, str]] = DEFAULT_TRAIN_FREQ,
         normalize_obs: bool = True,
         warmup_episodes: int = 10,
         normalize_targets: bool = True,
@@ -142,6 +148,7 @@ class PCAC(BasePCVF):
             epsilon=epsilon,
             random_policy_prob=random_policy_prob,
             n_actors=n_actors,
+            train_freq=train_freq,
             normalize_obs=normalize_obs,
             warmup_episodes=warmup_episodes,
             replay_sampling=replay_sampling,
@@ -268,8 +275,10 @@ class StartStatePCAC(PCAC):
     :param critic_learning_rate: Critic learning rate, embedding included (float or schedule)
     :param buffer_size: Maximum number of replay rows (episodes)
     :param batch_size: Minibatch size
-    :param critic_steps: Critic gradient steps per finished exploration episode
-    :param actor_steps: Actor gradient steps per finished exploration episode
+    :param critic_steps: Critic gradient steps per training phase
+    :param actor_steps: Actor gradient steps per training phase
+    :param train_freq: A training phase every ``train_freq`` env steps (by default 200), or ``(n, "episode")``:
+        every ``n`` finished exploration episodes
     :param gamma: Discount factor of the Monte Carlo returns
     :param noise_std: Standard deviation of the parameter noise, or a range ``(low, high)`` to draw
         it from log-uniformly for each exploration policy
@@ -313,6 +322,7 @@ class StartStatePCAC(PCAC):
         epsilon: float = 0.0,
         random_policy_prob: float = 0.0,
         n_actors: int = DEFAULT_N_ACTORS,
+        train_freq: Union[int, tuple[int, str]] = DEFAULT_TRAIN_FREQ,
         normalize_obs: bool = True,
         warmup_episodes: int = 10,
         normalize_targets: bool = True,
@@ -348,6 +358,7 @@ class StartStatePCAC(PCAC):
             epsilon=epsilon,
             random_policy_prob=random_policy_prob,
             n_actors=n_actors,
+            train_freq=train_freq,
             normalize_obs=normalize_obs,
             warmup_episodes=warmup_episodes,
             normalize_targets=normalize_targets,
@@ -379,8 +390,10 @@ class StateActionPCAC(PCAC):
     :param critic_learning_rate: Critic learning rate, embedding included (float or schedule)
     :param buffer_size: Maximum number of replay rows (transitions)
     :param batch_size: Minibatch size
-    :param critic_steps: Critic gradient steps per finished exploration episode
-    :param actor_steps: Actor gradient steps per finished exploration episode
+    :param critic_steps: Critic gradient steps per training phase
+    :param actor_steps: Actor gradient steps per training phase
+    :param train_freq: A training phase every ``train_freq`` env steps (by default 200), or ``(n, "episode")``:
+        every ``n`` finished exploration episodes
     :param gamma: Discount factor of the Monte Carlo returns
     :param noise_std: Standard deviation of the parameter noise, or a range ``(low, high)`` to draw
         it from log-uniformly for each exploration policy
@@ -424,6 +437,7 @@ class StateActionPCAC(PCAC):
         epsilon: float = 0.0,
         random_policy_prob: float = 0.0,
         n_actors: int = DEFAULT_N_ACTORS,
+        train_freq: Union[int, tuple[int, str]] = DEFAULT_TRAIN_FREQ,
         normalize_obs: bool = True,
         warmup_episodes: int = 10,
         normalize_targets: bool = True,
@@ -459,6 +473,7 @@ class StateActionPCAC(PCAC):
             epsilon=epsilon,
             random_policy_prob=random_policy_prob,
             n_actors=n_actors,
+            train_freq=train_freq,
             normalize_obs=normalize_obs,
             warmup_episodes=warmup_episodes,
             normalize_targets=normalize_targets,
