@@ -54,3 +54,8 @@ HalfCheetah-v5:
   gamma: 0.99
   normalize_obs: True
   warmup_episodes: 10
+
+# Any other env: the class's own defaults (1M steps unless -n says otherwise)
+default:
+  n_timesteps: !!float 1e6
+  policy: 'MlpPolicy'

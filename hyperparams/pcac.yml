@@ -54,3 +54,8 @@ HalfCheetah-v5:
   normalize_obs: True
   warmup_episodes: 10
   normalize_targets: True
+
+# Any other env: the class's own defaults (1M steps unless -n says otherwise)
+default:
+  n_timesteps: !!float 1e6
+  policy: 'MlpPolicy'

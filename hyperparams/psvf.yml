@@ -46,3 +46,8 @@ HalfCheetah-v5:
   tau: 1.0
   normalize_obs: True
   warmup_episodes: 10
+
+# Any other env: the class's own defaults (1M steps unless -n says otherwise)
+default:
+  n_timesteps: !!float 1e6
+  policy: 'MlpPolicy'

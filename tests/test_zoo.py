@@ -78,7 +78,8 @@ def yml_entries() -> list[tuple[str, str, str]]:
         conf = str(path.relative_to(HYPERPARAMS_DIR)) if path.parent != HYPERPARAMS_DIR else ""
         # embeddings/<name>.yml are State PCAC's; thesis/<key>.yml and <key>.yml their key's
         algo = "pcac" if path.parent.name == "embeddings" else path.stem
-        entries += [(algo, env_id, conf) for env_id in yaml.safe_load(path.read_text())]
+        # The "default" entries (any other env) are checked by test_envs_without_an_entry_get_the_class_defaults
+        entries += [(algo, env_id, conf) for env_id in yaml.safe_load(path.read_text()) if env_id != "default"]
     return entries
 
 
@@ -348,7 +349,24 @@ def test_config_resolution(tmp_path):
     own.write_text("{}")
     assert resolve_config("pcac", "Pendulum-v1", str(own)) == str(own)
     with pytest.raises(ValueError, match="Hyperparameters not found for pcac-Hopper-v5"):
-        make_manager("pcac", "Hopper-v5", tmp_path).setup_experiment()
+        make_manager("pcac", "Hopper-v5", tmp_path, config=str(own)).setup_experiment()
+
+
+@pytest.mark.parametrize("algo", sorted(PCVF_ALGOS))
+def test_envs_without_an_entry_get_the_class_defaults(tmp_path, monkeypatch, algo):
+    """An env the shipped yml does not name trains the class as its constructor's defaults make it."""
+    monkeypatch.chdir(tmp_path)
+    model, _ = make_manager(algo, "MountainCarContinuous-v0", tmp_path).setup_experiment()
+    algo_class = PCVF_ALGOS[algo]
+    assert type(model) is algo_class
+    reference = algo_class("MlpPolicy", "MountainCarContinuous-v0")
+    for name in ("critic_steps", "actor_steps", "train_freq", "n_actors", "noise_std", "buffer_size", "normalize_obs"):
+        assert getattr(model, name) == getattr(reference, name), name
+    assert model.policy.net_arch == reference.policy.net_arch
+    assert model.critic_lr_schedule(1.0) == reference.critic_lr_schedule(1.0)
+    assert [model.lr_schedule(progress) for progress in (1.0, 0.0)] == [
+        reference.lr_schedule(progress) for progress in (1.0, 0.0)
+    ]
 
 
 def test_default_optuna_storage(tmp_path):
