@@ -9,8 +9,8 @@ final evaluations, mean +/- sample std over the development seeds), and:
 - ``initial``: the first evaluation of each curve (the untrained actor, at step 0), then over seeds;
 - ``last_quarter``: the mean evaluation over the last quarter of each curve, then over seeds;
 - ``actors_mean``: the final mean over all actors of a multi-actor run, then over seeds;
-- ``solve_cpu_s``: the median training CPU seconds to the first evaluation at or above the env's ``SOLVED``
-  return, over the seeds that got there (``496 s (2 of 5 seeds)``);
+- ``solve_cpu_s``: the median training CPU seconds to the first evaluation at or above the env's solved
+  return (:func:`solved_return`), over the seeds that got there (``496 s (2 of 5 seeds)``);
 - ``seeds``: the seeds the figure is over (``0-4``);
 - ``per_seed``: each seed's final evaluation, in seed order (``-316.0, -883.5, ...``);
 - ``<statistic>@<seeds>``: the same over some seeds only, e.g. ``final@0-2`` or ``reeval@0``.
@@ -24,6 +24,7 @@ from functools import cached_property
 from pathlib import Path
 from typing import Optional
 
+import gymnasium as gym
 import numpy as np
 import pandas as pd
 
@@ -31,6 +32,18 @@ from benchmarks.suites import PENDULUM, TEST_SEED
 
 # The return at which an env counts as solved, for ``solve_cpu_s``
 SOLVED = {PENDULUM: -200.0}
+
+
+def solved_return(env: str) -> Optional[float]:
+    """
+    :param env: Environment id
+    :return: The return at which it counts as solved: ``SOLVED``, else its registered ``reward_threshold`` (None if
+        it has none)
+    """
+    if env in SOLVED:
+        return SOLVED[env]
+    threshold = gym.spec(env).reward_threshold
+    return None if threshold is None else float(threshold)
 
 
 def first_reaching(curve: pd.DataFrame, threshold: float) -> Optional[pd.Series]:
@@ -122,7 +135,10 @@ class RunFigure:
             for path in sorted((self.figures.results / self.env / self.label).glob("seed*.csv")):
                 curve = pd.read_csv(path)
                 if statistic == "solve_cpu_s":
-                    first = first_reaching(curve, SOLVED[self.env])
+                    solved = solved_return(self.env)
+                    if solved is None:
+                        raise KeyError(f"{self.env} has no solved return for solve_cpu_s")
+                    first = first_reaching(curve, solved)
                     values[int(path.stem[4:])] = np.nan if first is None else float(first.cpu_s)
                 elif statistic == "initial":
                     values[int(path.stem[4:])] = float(curve.eval_mean.iloc[0])

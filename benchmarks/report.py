@@ -126,8 +126,20 @@ REFERENCE_COLORS = ("black", "dimgrey")
 # panels
 PANEL_PALETTE = tuple(color for index, color in enumerate(plt.get_cmap("tab10").colors) if index != 7)
 PANEL_CURVES = len(PANEL_PALETTE)
-# Returns at which the time-to-threshold tables measure each env
-THRESHOLDS = {PENDULUM: (figures.SOLVED[PENDULUM],), HALFCHEETAH: (1000.0, 2000.0, 3000.0)}
+# Returns at which the time-to-threshold tables measure an env (others: its solved return)
+THRESHOLDS = {HALFCHEETAH: (1000.0, 2000.0, 3000.0), "Hopper-v4": (1000.0, 2000.0, 3000.0)}
+
+
+def thresholds(env: str) -> tuple[float, ...]:
+    """
+    :param env: Environment id
+    :return: The returns at which its time-to-threshold table measures it: ``THRESHOLDS``, else its solved return
+        (:func:`benchmarks.figures.solved_return`; none if it has none)
+    """
+    if env in THRESHOLDS:
+        return THRESHOLDS[env]
+    solved = figures.solved_return(env)
+    return () if solved is None else (solved,)
 
 
 def load_summary(results: Path) -> pd.DataFrame:
@@ -595,7 +607,7 @@ def time_to_threshold(results: Path, summary: pd.DataFrame, env: str, algos: lis
         if rows.empty:
             continue
         curves = load_curves(results, env, algo, sorted(rows.seed))
-        for threshold in THRESHOLDS[env]:
+        for threshold in thresholds(env):
             firsts = [first for curve in curves if (first := figures.first_reaching(curve, threshold)) is not None]
             if not firsts:
                 lines.append(f"| `{algo}` | {threshold:g} | 0 of {len(curves)} | - | - | - |")

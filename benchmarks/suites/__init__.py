@@ -43,6 +43,7 @@ ORDER = (
     "pendulum-baselines",
     "pendulum-actors",
     "halfcheetah",
+    "untuned",
     "pendulum-thesis",
     "pendulum-baselines-dev",
     "halfcheetah-thesis",

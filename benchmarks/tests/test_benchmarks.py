@@ -535,6 +535,14 @@ def test_crowded_figure_splits_into_family_panels_each_with_the_references(tmp_p
     assert report.plot_panels("Pendulum-v1", ["pcac", "ss_pcac", "ddpg"]) == [("", ["pcac", "ss_pcac", "ddpg"])]
 
 
+def test_thresholds_are_the_benchmarks_own_or_the_registered_solved_return():
+    assert report.thresholds("Pendulum-v1") == (-200.0,)
+    assert report.thresholds("HalfCheetah-v5") == (1000.0, 2000.0, 3000.0)
+    # gymnasium registers MountainCarContinuous-v0 as solved at 90, Pendulum-v1 at none
+    assert report.thresholds("MountainCarContinuous-v0") == (90.0,)
+    assert report.thresholds("InvertedPendulum-v5") == (950.0,)
+
+
 def test_iqm_interval_brackets_the_point():
     iqm, low, high = report.iqm_interval(np.array([-150.0, -160.0, -170.0, -900.0, -155.0]))
     assert low <= iqm <= high and -170.0 <= iqm <= -150.0
