@@ -131,13 +131,13 @@ class RunFigure:
             rows = rows[(rows.env == self.env) & (rows.algo == self.label)]
             return rows.set_index("seed").eval_mean
         if statistic in ("initial", "last_quarter", "curve_mean", "actors_mean", "solve_cpu_s"):
+            solved = solved_return(self.env)
+            if statistic == "solve_cpu_s" and solved is None:
+                raise KeyError(f"{self.env} has no solved return for solve_cpu_s")
             values = {}
             for path in sorted((self.figures.results / self.env / self.label).glob("seed*.csv")):
                 curve = pd.read_csv(path)
                 if statistic == "solve_cpu_s":
-                    solved = solved_return(self.env)
-                    if solved is None:
-                        raise KeyError(f"{self.env} has no solved return for solve_cpu_s")
                     first = first_reaching(curve, solved)
                     values[int(path.stem[4:])] = np.nan if first is None else float(first.cpu_s)
                 elif statistic == "initial":
