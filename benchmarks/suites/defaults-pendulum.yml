@@ -137,3 +137,20 @@ runs:
       against a start-state critic that sees 200 times fewer targets than a state critic and cannot follow a tenfold
       actor rate, wider parameter noise, fresh and unperturbed policies to cover the policy space, and an actor ten
       times slower. Stopped after three seeds: none learned, each below the reference's mean.
+  - label: ss_pcac-norm_warmup-lin_lr1e-3-actors1
+    env: Pendulum-v1
+    key: ss_pcac
+    budget: 1000000
+    conf: thesis/ss_pcac.yml
+    params:
+      normalize_obs: "True"
+      warmup_episodes: "10"
+      normalize_targets: "True"
+      learning_rate: "'lin_1e-3'"
+      n_actors: "1"
+    why: >-
+      The shipped defaults with one actor instead of four: a start-state critic gets one target per episode, and four
+      actors split those episodes, so each actor's neighbourhood of the policy space gets a quarter of them (at the
+      shipped defaults most actors never learned); Comparing Start State PCAC, which learns from the same one row
+      per episode, does so with one actor. Stopped after three seeds (0, 1 and 3), each below the reference on the
+      same seed.
