@@ -1,6 +1,7 @@
 """
 Write ``benchmarks/RESULTS.md`` from the committed CSVs of :mod:`benchmarks.run`: the headline table of the
-shipped defaults on the test seeds with the time to threshold, then per env a table of the development
+shipped defaults on the test seeds with the time to threshold, the training speed against TD3
+(:mod:`benchmarks.core_tables`), then per env a table of the development
 runs (final evaluation, mean +/- std over seeds, IQM with a 95% stratified-bootstrap interval by
 ``rliable``, env steps, training time), the thesis's and rl-zoo3's published figures beside ours, and
 learning curves (mean +/- std over seeds) against env steps and against wall-clock as PNG. The ablations
@@ -33,6 +34,7 @@ from arch.bootstrap import IIDBootstrap  # noqa: E402
 from rliable import metrics  # noqa: E402
 
 from benchmarks import claims, figures  # noqa: E402
+from benchmarks.core_tables import speed_tables  # noqa: E402
 from benchmarks.suites import (  # noqa: E402
     ABLATIONS,
     DESCRIPTIONS,
@@ -758,6 +760,9 @@ def report(results: Path, output: Path, embeddings: Path, docs: Optional[Path] =
             )
     if len(test):
         sections.append(fill("claims.md", table=claims.claims_table(results, test)))
+    speed = speed_tables(results)
+    if speed:
+        sections.append(fill("speed.md", tables=speed))
     for env in envs:
         algos = [
             algo for algo in in_suite_order(env, set(summary[summary.env == env].algo)) if suite_of(env, algo) not in ABLATIONS

@@ -3,6 +3,7 @@
 import argparse
 import csv
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -416,8 +417,12 @@ def test_report_headline_takes_the_test_seeds_only(tmp_path):
     rows.append(write_fake_run(results, "Pendulum-v1", "pcac-thesis", 0, list(range(0, 1_000_001, 50_000)), -1300.0))
     for row in rows:
         append_summary(results / "summary.csv", row)
+    for name in ("throughput.json", "critic_step.json"):
+        shutil.copy(report.RESULTS / name, results)
     text = report.report(results, tmp_path / "RESULTS.md", tmp_path / "none.md")
 
+    speed = text.split("## Training speed")[1].split("\n## ")[0]
+    assert "| PCAC / TD3, training rates in CPU time (paired by repeat) |" in speed and "MFLOP" in speed
     headline = text.split("## Pendulum-v1: the defaults on test seeds")[1].split("\n## ")[0]
     pcac = next(line for line in headline.splitlines() if line.startswith("| `pcac` | 100-102"))
     # three test seeds, the target, and the configurations of pcac run on the development seeds (pcac, pcac-thesis)
