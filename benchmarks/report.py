@@ -60,6 +60,7 @@ DOCS_PAGES = (
     "guide/ablations.rst",
     "guide/defaults.rst",
     "modules/pcac.rst",
+    "modules/nstep.rst",
     "modules/comparing.rst",
     "modules/pssvf.rst",
     "modules/psvf.rst",
