@@ -438,13 +438,20 @@ def wall_ratio(results: Path, summary: pd.DataFrame, env: str, suites: tuple[str
     :param results: Results folder
     :param summary: Output of :func:`load_summary`
     :param env: Environment id
-    :param suites: Run sets whose PCVF runs are compared (TD3 is always the ``halfcheetah`` set's)
+    :param suites: Run sets whose PCVF runs are compared (TD3 is always the ``halfcheetah`` set's), runs with a
+        training-only env wrapper left out
     :return: The best PCVF run label's mean return at TD3's training wall-clock over TD3's final one, and the same
         at the end of the PCVF runs, if both ran
     """
     rows = summary[summary.env == env]
     means, seeds = rows.groupby("algo").eval_mean.mean(), rows.groupby("algo").seed.nunique()
-    labels = dict.fromkeys(spec.name for suite in suites for spec in SUITES[suite] if spec.env == env and not spec.match_wall)
+    # A training-only env wrapper carries knowledge of the task that TD3 trained without
+    labels = dict.fromkeys(
+        spec.name
+        for suite in suites
+        for spec in SUITES[suite]
+        if spec.env == env and spec.key in PCVF_KEYS and "train_env_wrapper" not in spec.params
+    )
     pcvf = [label for label in labels if label in means]
     if "td3" not in means or not pcvf:
         return None

@@ -49,7 +49,7 @@ from pathlib import Path
 from typing import Callable, Optional
 
 from benchmarks.checkpoint import CHECKPOINT_INTERVAL_S, latest_checkpoint
-from benchmarks.suites import SUITES, Spec
+from benchmarks.suites import PCVF_KEYS, SUITES, Spec
 
 REPO = Path(__file__).resolve().parents[1]
 RESULTS = REPO / "benchmarks" / "results"
@@ -180,12 +180,12 @@ def matched_wall(spec: Spec, rows: list[dict[str, str]]) -> Optional[float]:
     :param rows: Rows of ``summary.csv``
     :return: The median training time of the finished ``match_wall`` runs of its suite on its env, so that every
         baseline seed trains as long as the first one did; before there is one, that of the suite's finished PCVF runs
-        on its env; or None
+        on its env (a baseline at a fixed budget is neither); or None
     """
     suite = next(specs for specs in SUITES.values() if spec in specs)
     walls: dict[bool, list[float]] = {True: [], False: []}
     for other in suite:
-        if other.env == spec.env:
+        if other.env == spec.env and (other.match_wall or other.key in PCVF_KEYS):
             walls[other.match_wall] += [
                 float(row["wall_s"]) for row in rows if row["env"] == spec.env and row["algo"] == other.name
             ]

@@ -315,6 +315,8 @@ def test_is_done_and_matched_wall():
         for algo, wall in (("cmp_pcac", "100"), ("nstep_pcac", "300"), ("cmp_ss_pcac-norm_obs", "9"))
     ]
     rows.append(dict(env="Pendulum-v1", algo="td3", wall_s="7"))
+    # A baseline at its own fixed budget (ARS at the zoo's 12.5M) is no PCVF run to match
+    rows.append(dict(env="HalfCheetah-v5", algo="ars-12M", wall_s="5"))
     assert matched_wall(td3, rows) == 200.0 and matched_wall(td3, []) is None
     # Once a baseline seed has finished, the others (PPO's too) train as long as it did, whatever PCVF runs finish since
     rows.append(dict(env="HalfCheetah-v5", algo="td3", wall_s="150"))
@@ -455,6 +457,9 @@ def test_report_from_fake_csvs(tmp_path):
     rows.append(
         write_fake_run(results, "HalfCheetah-v5", "cmp_ss_pcac-norm_obs", 0, list(range(0, 3_000_001, 150_000)), 4500.0)
     )
+    # Trained through a task-specific wrapper: best, but never compared with TD3, which trained without it
+    wrapped = "cmp_ss_pcac-norm_obs-linear-turnover_penalty"
+    rows.append(write_fake_run(results, "HalfCheetah-v5", wrapped, 0, list(range(0, 3_000_001, 150_000)), 9000.0))
     for row in rows:
         append_summary(results / "summary.csv", row)
     embeddings = tmp_path / "RESULTS_embeddings.md"
@@ -501,6 +506,7 @@ def test_report_from_fake_csvs(tmp_path):
     )
     assert "best PCVF run of `ablation-halfcheetah` (`cmp_ss_pcac-norm_obs`, 4500.0, 1 seed) over TD3: **0.75**" in norm_obs
     assert ablations.count("At equal training wall-clock") == 1
+    assert f"`{wrapped}`" in ablations and f"`{wrapped}`" not in norm_obs.split("At equal training wall-clock")[1]
     assert "-220.0 +/- 0.0" in text  # mean over actors of the 2-actor run
     # Last quarter of td3 seed 0: the evaluations at 15k..20k steps
     td3_curve = report.load_curves(results, "Pendulum-v1", "td3", [0])[0]
