@@ -9,7 +9,9 @@ The replay buffer is first filled with ``--episodes`` exploration episodes (roll
 batch of 32 rows holds about as many distinct policies as during training. The previous
 implementation (the package files of this speed-up as committed at ``--baseline``, loaded from git
 into temporary modules) runs on the same model and buffer, alternating with the current one block by
-block; speeds are compared as the median of the per-repeat ratios.
+block; speeds are compared as the median of the per-repeat ratios. With ``--compile``, a copy of the
+current implementation whose critic and embedding forwards are compiled by ``torch.compile`` (backward
+included, through AOTAutograd) runs alongside in the same way.
 
 The critic step's FLOP count is analytic: the fingerprint of the batch's distinct policies at the
 probes (one matrix product per layer and policy) and the critic MLP (the embedding layer on the distinct
@@ -21,6 +23,7 @@ Writes ``benchmarks/results/critic_step.json`` and prints it::
 """
 
 import argparse
+import copy
 import datetime
 import inspect
 import json
@@ -140,6 +143,19 @@ def baseline_policy(model: PCAC, modules: dict[str, types.ModuleType]) -> PCVFPo
     return policy.to(model.device)
 
 
+def compiled_policy(model: PCAC) -> PCVFPolicy:
+    """
+    :param model: The model
+    :return: A copy of its policy (weights and optimizer states) whose critic and embedding forwards are
+        compiled by ``torch.compile``, with shapes dynamic in the number of distinct policies of a batch
+    """
+    policy = copy.deepcopy(model.policy)
+    critic = policy.critic
+    critic.forward = th.compile(critic.forward, dynamic=True)
+    critic.embedding.forward = th.compile(critic.embedding.forward, dynamic=True)
+    return policy
+
+
 def time_phase(run: Callable[[], None], steps: int) -> tuple[float, float]:
     """
     :param run: One training phase
@@ -207,6 +223,7 @@ def main() -> None:
     parser.add_argument("--warmup", type=int, default=5, help="untimed training phases of each implementation")
     parser.add_argument("--baseline", default="HEAD", help="git revision of the previous implementation")
     parser.add_argument("--no-baseline", action="store_true", help="time the current implementation only")
+    parser.add_argument("--compile", action="store_true", help="also time the current implementation compiled")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--output", type=Path, default=RESULTS)
     args = parser.parse_args()
@@ -219,6 +236,8 @@ def main() -> None:
         policies["baseline"] = baseline_policy(model, modules)
     elif not args.no_baseline:
         print(f"git revision {args.baseline} unavailable: timing the current implementation only")
+    if args.compile:
+        policies["compiled"] = compiled_policy(model)
 
     def phase(name: str, kind: str) -> Callable[[], None]:
         def run() -> None:
@@ -250,9 +269,12 @@ def main() -> None:
     n_policies = float(np.mean([len(model.replay_buffer.sample(model.batch_size).policy_params) for _ in range(1000)]))
     flops = critic_step_flops(model, n_policies)
     options = [
-        f"--{key.replace('_', '-')} {value}" for key, value in vars(args).items() if key not in ("output", "no_baseline")
+        f"--{key.replace('_', '-')} {value}"
+        for key, value in vars(args).items()
+        if key not in ("output", "no_baseline", "compile")
     ]
     options += ["--no-baseline"] if args.no_baseline else []
+    options += ["--compile"] if args.compile else []
     results: dict[str, Any] = {
         "command": " ".join(["python -m benchmarks.critic_step", *options]),
         "date": datetime.date.today().isoformat(),
@@ -275,10 +297,14 @@ def main() -> None:
         for clock in clocks:
             results[name][f"critic_{clock}_gflop_per_s"] = flops / results[name][f"critic_{clock}_ms"] / 1e6
         results[name]["critic_step_pieces_ms"] = pieces[name]
-    if "baseline" in policies:
-        # Per repeat, the two implementations ran back to back: the median of those ratios
-        ratios = {key: np.array(times["baseline"][key]) / np.array(times["current"][key]) for key in times["current"]}
-        results["speedup_over_baseline"] = {key: float(np.median(values)) for key, values in ratios.items()}
+    # Per repeat, the implementations ran back to back: the medians of those ratios
+    for slower, faster, name in (
+        ("baseline", "current", "speedup_over_baseline"),
+        ("current", "compiled", "compiled_speedup"),
+    ):
+        if slower in policies and faster in policies:
+            ratios = {key: np.array(times[slower][key]) / np.array(times[faster][key]) for key in times["current"]}
+            results[name] = {key: float(np.median(values)) for key, values in ratios.items()}
     results["raw_ms"] = times
     args.output.parent.mkdir(parents=True, exist_ok=True)
     args.output.write_text(json.dumps(results, indent=2) + "\n")
