@@ -162,8 +162,12 @@ def claims_table(results: Path, summary: pd.DataFrame) -> str:
             shown = f"{values.mean():.1f} (seeds {seeds_text(list(values.index))})" if len(values) else "not run"
             sides.append(f"`{label}`: {shown}")
         if min(len(values) for values in scores) < 2:
-            missing = [label for label, values in zip((claim.better, claim.worse), scores) if len(values) < 2]
-            result, outcome = "-", f"not run ({', '.join(f'`{label}`' for label in missing)} missing)"
+            short = [
+                f"`{label}` {'missing' if len(values) == 0 else '1 seed'}"
+                for label, values in zip((claim.better, claim.worse), scores)
+                if len(values) < 2
+            ]
+            result, outcome = "-", f"not judged ({', '.join(short)}; 2 seeds needed)"
         else:
             difference, low, high = difference_interval(*scores)
             result, outcome = f"{difference:+.1f} [{low:+.1f}, {high:+.1f}]", f"**{verdict(claim, low, high)}**"

@@ -122,6 +122,8 @@ HEADLINE_TARGETS: dict[tuple[str, str], float] = {
     (HALFCHEETAH, "pcac"): 2000.0,
 }
 HEADLINE_FLOOR = {(PENDULUM, "pcac"): -400.0, (PENDULUM, "cmp_ss_pcac"): -400.0}
+# The target of the best PCVF key's mean final evaluation on the test seeds
+BEST_KEY_TARGETS = {HALFCHEETAH: 3000.0}
 # The baselines drawn on every learning-curve panel
 REFERENCE_CURVES = ("td3", "ppo")
 REFERENCE_COLORS = ("black", "dimgrey")
@@ -578,21 +580,25 @@ def headline(results: Path, test: pd.DataFrame, dev: pd.DataFrame, env: str) -> 
         scores = group.eval_mean.to_numpy(dtype=float)
         iqm, low, high = iqm_interval(scores)
         spread = f" +/- {scores.std(ddof=1):.1f}" if len(scores) > 1 else " (1 seed)"
+        interval = f"{iqm:.1f} [{low:.1f}, {high:.1f}]" if len(scores) > 1 else "-"
         again = "-"
         if reevaluated is not None:
             match = reevaluated[(reevaluated.env == env) & (reevaluated.algo == algo) & (reevaluated.episodes == 100)]
             match = match[match.seed.isin(group.seed)]
             if len(match):
-                again = f"{mean_std_text(match.eval_mean)} ({len(match)} seeds)"
+                again = mean_std_text(match.eval_mean) + (f" ({len(match)} seeds)" if len(match) > 1 else "")
         target = HEADLINE_TARGETS.get((env, algo))
         target_text = "-" if target is None else f">= {target:g}"
         if (env, algo) in HEADLINE_FLOOR:
             target_text += f", no seed < {HEADLINE_FLOOR[(env, algo)]:g}"
+        if env in BEST_KEY_TARGETS and algo in PCVF_KEYS:
+            best_key = f"best key >= {BEST_KEY_TARGETS[env]:g}"
+            target_text = best_key if target is None else f"{target_text}; {best_key}"
         spec = find_spec(env, algo)
         tried = configurations_tried(dev, env, spec.key) if spec is not None and spec.key in PCVF_KEYS else "-"
         lines.append(
             f"| `{algo}` | {seed_list(list(group.seed))} | {steps_text(float(group.env_steps.median()))} | "
-            f"**{scores.mean():.1f}**{spread} | {iqm:.1f} [{low:.1f}, {high:.1f}] | {scores.min():.1f} | {again} | "
+            f"**{scores.mean():.1f}**{spread} | {interval} | {scores.min():.1f} | {again} | "
             f"{target_text} | {tried} |"
         )
     return "\n".join(lines)

@@ -20,9 +20,10 @@ pytest.importorskip("rliable", reason="the bench extra is not installed: pip ins
 from rl_zoo3.utils import StoreDict  # noqa: E402
 from stable_baselines3.common.save_util import load_from_pkl  # noqa: E402
 
-from benchmarks import figures, report  # noqa: E402
+from benchmarks import figures, final_policies, report  # noqa: E402
 from benchmarks.checkpoint import latest_checkpoint, save_checkpoint  # noqa: E402
 from benchmarks.evaluation import CURVE_COLUMNS, TimedEvalCallback  # noqa: E402
+from benchmarks.results_csv import append_rows  # noqa: E402
 from benchmarks.run import SUMMARY_COLUMNS, Run, append_summary, matched_wall, plan, read_csv, without_threads  # noqa: E402
 from benchmarks.suites import SUITES, Spec  # noqa: E402
 from sb3_pcvf import PCAC  # noqa: E402
@@ -417,10 +418,19 @@ def test_report_headline_takes_the_test_seeds_only(tmp_path):
         rows.append(write_fake_run(results, "Pendulum-v1", "pcac", seed, list(range(0, 1_000_001, 50_000)), -150.0))
         rows.append(write_fake_run(results, "Pendulum-v1", "td3", seed, list(range(0, 20_001, 1000)), -140.0 - seed % 10))
     rows.append(write_fake_run(results, "Pendulum-v1", "pcac-thesis", 0, list(range(0, 1_000_001, 50_000)), -1300.0))
+    for key, final in (("pcac", 2500.0), ("cmp_ss_pcac", 900.0)):
+        rows.append(write_fake_run(results, "HalfCheetah-v5", key, 100, list(range(0, 3_000_001, 150_000)), final))
     for row in rows:
         append_summary(results / "summary.csv", row)
     for name in ("throughput.json", "critic_step.json"):
         shutil.copy(report.RESULTS / name, results)
+    reevaluated = [("Pendulum-v1", 100, -150.0), ("Pendulum-v1", 101, -170.0), ("HalfCheetah-v5", 100, 2400.0)]
+    final_rows = [
+        dict(env=env, algo="pcac", seed=seed, env_steps=1, episodes=100, eval_seed=1000, eval_mean=mean, eval_std=1.0,
+             eval_p10=mean, eval_min=mean, date="2026-12-24")
+        for env, seed, mean in reevaluated
+    ]  # fmt: skip
+    append_rows(results / "final_policies.csv", final_policies.COLUMNS, final_rows)
     text = report.report(results, tmp_path / "RESULTS.md", tmp_path / "none.md")
 
     speed = text.split("## Training speed")[1].split("\n## ")[0]
@@ -429,6 +439,12 @@ def test_report_headline_takes_the_test_seeds_only(tmp_path):
     pcac = next(line for line in headline.splitlines() if line.startswith("| `pcac` | 100-102"))
     # three test seeds, the target, and the configurations of pcac run on the development seeds (pcac, pcac-thesis)
     assert "**-150.0** +/- 0.0" in pcac and ">= -200, no seed < -400" in pcac and pcac.endswith("| 2 |")
+    assert "| -160.0 +/- 14.1 (2 seeds) |" in pcac
+    # HalfCheetah: State PCAC's own target and the best key's; one seed re-evaluated says so once
+    halfcheetah = text.split("## HalfCheetah-v5: the defaults on test seeds")[1].split("\n## ")[0]
+    lines = {line.split(" | ")[0]: line for line in halfcheetah.splitlines() if line.startswith("| `") and "**" in line}
+    assert "**2500.0** (1 seed) | - | 2500.0 | 2400.0 (1 seed) | >= 2000; best key >= 3000 |" in lines["| `pcac`"]
+    assert "| - | best key >= 3000 |" in lines["| `cmp_ss_pcac`"]
     td3 = next(line for line in headline.splitlines() if line.startswith("| `td3` | 100-102"))
     assert "**-141.0** +/- 1.0" in td3
     # Time to -200 from the test seeds' curves only, as a ratio of medians to TD3's

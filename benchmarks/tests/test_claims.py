@@ -53,16 +53,23 @@ def test_interval_of_the_difference_brackets_it_and_decides_the_verdict():
 
 
 def test_table_gives_verdicts_and_names_the_runs_a_claim_waits_for(tmp_path, monkeypatch):
-    summary = write_runs(tmp_path, {"good": {100: -150.0, 101: -170.0, 102: -160.0}, "bad": {100: -900.0, 101: -1000.0}})
+    runs = {"good": {100: -150.0, 101: -170.0, 102: -160.0}, "bad": {100: -900.0, 101: -1000.0}, "one": {100: -200.0}}
+    summary = write_runs(tmp_path, runs)
     monkeypatch.setattr(
         claims,
         "CLAIMS",
-        (Claim("good beats bad", "5.4", PENDULUM, "good", "bad"), Claim("new beats bad", "5.1", PENDULUM, "new", "bad")),
+        (
+            Claim("good beats bad", "5.4", PENDULUM, "good", "bad"),
+            Claim("new beats bad", "5.1", PENDULUM, "new", "bad"),
+            Claim("one beats new", "5.1", PENDULUM, "one", "new"),
+        ),
     )
-    good, waiting = claims_table(tmp_path, summary).splitlines()[2:]
+    good, waiting, single = claims_table(tmp_path, summary).splitlines()[2:]
     assert "`good`: -160.0 (seeds 100-102)" in good and "`bad`: -950.0 (seeds 100,101)" in good
     assert good.endswith("| **confirmed** |") and "+790.0 [" in good
-    assert "`new`: not run" in waiting and waiting.endswith("| not run (`new` missing) |")
+    assert "`new`: not run" in waiting and waiting.endswith("| not judged (`new` missing; 2 seeds needed) |")
+    assert "`one`: -200.0 (seeds 100)" in single
+    assert single.endswith("| not judged (`one` 1 seed, `new` missing; 2 seeds needed) |")
 
 
 def test_unknown_measure_is_refused():
