@@ -268,13 +268,12 @@ def main() -> None:
 
     n_policies = float(np.mean([len(model.replay_buffer.sample(model.batch_size).policy_params) for _ in range(1000)]))
     flops = critic_step_flops(model, n_policies)
+    # Flags (store_true) appear only when set
     options = [
-        f"--{key.replace('_', '-')} {value}"
+        f"--{key.replace('_', '-')}" + ("" if value is True else f" {value}")
         for key, value in vars(args).items()
-        if key not in ("output", "no_baseline", "compile")
+        if key != "output" and value is not False
     ]
-    options += ["--no-baseline"] if args.no_baseline else []
-    options += ["--compile"] if args.compile else []
     results: dict[str, Any] = {
         "command": " ".join(["python -m benchmarks.critic_step", *options]),
         "date": datetime.date.today().isoformat(),
