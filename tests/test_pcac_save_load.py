@@ -2,6 +2,7 @@ import numpy as np
 import pytest
 import torch as th
 from stable_baselines3.common.env_util import make_vec_env
+from stable_baselines3.common.type_aliases import TrainFreq, TrainFrequencyUnit
 
 from sb3_pcvf import PCAC
 
@@ -67,6 +68,18 @@ def test_learning_continues_after_load_with_buffer(tmp_path):
     assert loaded.num_timesteps == 800
     assert loaded.replay_buffer.size() == 800 and loaded.replay_buffer.n_policies == 4
     assert loaded._n_updates == 4
+
+
+def test_load_converts_a_train_freq_given_as_a_tuple(tmp_path):
+    model = PCAC("MlpPolicy", "Pendulum-v1", **TINY, seed=0)
+    model.learn(200)
+    model.save(tmp_path / "model.zip")
+
+    # rl-zoo3 resumes a run by passing the yml's hyperparameters, train_freq as a tuple, to load()
+    loaded = PCAC.load(tmp_path / "model.zip", env=make_vec_env("Pendulum-v1"), train_freq=(2, "episode"))
+    assert loaded.train_freq == TrainFreq(2, TrainFrequencyUnit.EPISODE)
+    loaded.learn(400, reset_num_timesteps=False)
+    assert loaded._n_updates == 2
 
 
 def test_consecutive_learn_calls_start_new_episodes():

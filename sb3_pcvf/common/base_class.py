@@ -337,6 +337,8 @@ class BasePCVF(BaseAlgorithm):
         raise NotImplementedError
 
     def _setup_model(self) -> None:
+        # load() sets its keyword arguments as given (rl-zoo3 passes the yml's train_freq as a tuple)
+        self.train_freq = as_train_freq(self.train_freq)
         self._setup_lr_schedule()
         self.critic_lr_schedule = FloatSchedule(self.critic_learning_rate)
         self.set_random_seed(self.seed)
