@@ -56,6 +56,18 @@ def first_reaching(curve: pd.DataFrame, threshold: float) -> Optional[pd.Series]
     return None if reached.empty else reached.iloc[0]
 
 
+def last_below(curve: pd.DataFrame, threshold: float) -> Optional[pd.Series]:
+    """
+    :param curve: Learning curve of one seed
+    :param threshold: Return to reach
+    :return: The evaluation just before its first at or above ``threshold`` (the first one itself if that is
+        the curve's first evaluation), None if no evaluation reaches it: the run reached the threshold
+        between the two
+    """
+    reached = np.flatnonzero(curve.eval_mean.to_numpy() >= threshold)
+    return None if reached.size == 0 else curve.iloc[max(reached[0] - 1, 0)]
+
+
 def parse_seeds(text: str) -> list[int]:
     """
     :param text: ``0-4``, ``0,2`` or ``3``

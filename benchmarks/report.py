@@ -611,11 +611,12 @@ def time_to_threshold(results: Path, summary: pd.DataFrame, env: str, algos: lis
     :param env: Environment id
     :param algos: Run labels
     :return: Per label and threshold, the training CPU seconds and env steps to its first evaluation at or
-        above the threshold (median and range over the seeds that reached it) and the ratio of the medians to
-        TD3's, or None without TD3 runs
+        above the threshold (median and range over the seeds that reached it), the CPU seconds of the
+        evaluation before it (a run reached the threshold between the two), both medians' ratios to TD3's
+        median time, or None without TD3 runs
     """
     header = ["algo", "threshold", "seeds that reached it", "CPU s, median [range]", "env steps, median [range]",
-              "CPU s / TD3's"]  # fmt: skip
+              "CPU s / TD3's", "evaluated every", "CPU s one evaluation earlier, median (/ TD3's)"]  # fmt: skip
     lines = ["| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
     td3_median: dict[float, float] = {}
     for algo in ["td3", *[algo for algo in algos if algo != "td3"]]:
@@ -623,20 +624,26 @@ def time_to_threshold(results: Path, summary: pd.DataFrame, env: str, algos: lis
         if rows.empty:
             continue
         curves = load_curves(results, env, algo, sorted(rows.seed))
+        period = steps_text(float(np.median(np.concatenate([np.diff(curve.env_steps) for curve in curves]))))
         for threshold in thresholds(env):
-            firsts = [first for curve in curves if (first := figures.first_reaching(curve, threshold)) is not None]
-            if not firsts:
-                lines.append(f"| `{algo}` | {threshold:g} | 0 of {len(curves)} | - | - | - |")
+            reaching = [curve for curve in curves if figures.first_reaching(curve, threshold) is not None]
+            if not reaching:
+                lines.append(f"| `{algo}` | {threshold:g} | 0 of {len(curves)} | - | - | - | {period} | - |")
                 continue
+            firsts = [figures.first_reaching(curve, threshold) for curve in reaching]
             cpu = np.array([first.cpu_s for first in firsts])
+            cpu_before = np.median([figures.last_below(curve, threshold).cpu_s for curve in reaching])
             steps = np.array([first.env_steps for first in firsts])
             if algo == "td3":
                 td3_median[threshold] = float(np.median(cpu))
-            ratio = f"{np.median(cpu) / td3_median[threshold]:.2f}" if td3_median.get(threshold) else "-"
+            td3_cpu = td3_median.get(threshold)
+            ratio = f"{np.median(cpu) / td3_cpu:.2f}" if td3_cpu else "-"
+            ratio_before = f" ({cpu_before / td3_cpu:.2f})" if td3_cpu else ""
             lines.append(
                 f"| `{algo}` | {threshold:g} | {len(firsts)} of {len(curves)} | {np.median(cpu):.0f} "
                 f"[{cpu.min():.0f}, {cpu.max():.0f}] | {steps_text(float(np.median(steps)))} "
-                f"[{steps_text(float(steps.min()))}, {steps_text(float(steps.max()))}] | {ratio} |"
+                f"[{steps_text(float(steps.min()))}, {steps_text(float(steps.max()))}] | {ratio} | {period} | "
+                f"{cpu_before:.0f}{ratio_before} |"
             )
     if not td3_median:
         return None

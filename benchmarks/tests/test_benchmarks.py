@@ -12,6 +12,7 @@ from pathlib import Path
 from typing import Callable
 
 import numpy as np
+import pandas as pd
 import pytest
 
 pytest.importorskip("rl_zoo3", reason="the zoo extra is not installed: pip install -e .[zoo]")
@@ -410,6 +411,15 @@ def write_fake_run(results: Path, env: str, algo: str, seed: int, steps: list[in
                 eval_std=50.0, eval_episodes=10, date="2026-12-13")  # fmt: skip
 
 
+def test_first_reaching_and_the_evaluation_before():
+    curve = pd.DataFrame(dict(env_steps=[0, 10, 20, 30], eval_mean=[-300.0, -250.0, -190.0, -210.0], cpu_s=[0, 1, 2, 3]))
+    assert figures.first_reaching(curve, -200.0).env_steps == 20
+    assert figures.last_below(curve, -200.0).env_steps == 10
+    # reached at the first evaluation: nothing before it
+    assert figures.last_below(curve, -400.0).env_steps == 0
+    assert figures.first_reaching(curve, -100.0) is None and figures.last_below(curve, -100.0) is None
+
+
 def test_report_headline_takes_the_test_seeds_only(tmp_path):
     results = tmp_path / "results"
     rows = []
@@ -448,13 +458,18 @@ def test_report_headline_takes_the_test_seeds_only(tmp_path):
     td3 = next(line for line in headline.splitlines() if line.startswith("| `td3` | 100-102"))
     assert "**-141.0** +/- 1.0" in td3
     # Time to -200 from the test seeds' curves only, as a ratio of medians to TD3's
-    cpu = {}
+    cpu, before, line = {}, {}, {}
     for algo in ("pcac", "td3"):
         curves = report.load_curves(results, "Pendulum-v1", algo, [100, 101, 102])
         cpu[algo] = float(np.median([figures.first_reaching(curve, -200.0).cpu_s for curve in curves]))
-        line = next(line for line in headline.splitlines() if line.startswith(f"| `{algo}` | -200 |"))
-        assert "| 3 of 3 |" in line and f"| {cpu[algo]:.0f} [" in line
-    assert headline.count("| `pcac` | -200 |") == 1 and f"| {cpu['pcac'] / cpu['td3']:.2f} |" in headline
+        # the evaluation before the first at -200 is the one before it in each curve
+        before[algo] = float(np.median([figures.last_below(curve, -200.0).cpu_s for curve in curves]))
+        assert before[algo] == cpu[algo] - 1.5
+        line[algo] = next(line for line in headline.splitlines() if line.startswith(f"| `{algo}` | -200 |"))
+        assert "| 3 of 3 |" in line[algo] and f"| {cpu[algo]:.0f} [" in line[algo]
+    assert headline.count("| `pcac` | -200 |") == 1 and f"| {cpu['pcac'] / cpu['td3']:.2f} |" in line["pcac"]
+    assert line["pcac"].endswith(f"| 50k | {before['pcac']:.0f} ({before['pcac'] / cpu['td3']:.2f}) |")
+    assert line["td3"].endswith(f"| 1k | {before['td3']:.0f} ({before['td3'] / cpu['td3']:.2f}) |")
     dev = text.split("thesis settings and baselines, development seeds")[1]
     assert "| `pcac-thesis` | 0 |" in dev and "| `pcac` | 0,1 |" in dev
 
