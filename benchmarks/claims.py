@@ -159,7 +159,8 @@ def claims_table(results: Path, summary: pd.DataFrame) -> str:
         for label in (claim.better, claim.worse):
             values = seed_scores(figures, claim.env, label, claim.measure)
             scores.append(values.to_numpy(dtype=float))
-            shown = f"{values.mean():.1f} (seeds {seeds_text(list(values.index))})" if len(values) else "not run"
+            seeds = f"seed{'s' if len(values) > 1 else ''} {seeds_text(list(values.index))}"
+            shown = f"{values.mean():.1f} ({seeds})" if len(values) else "not run"
             sides.append(f"`{label}`: {shown}")
         if min(len(values) for values in scores) < 2:
             short = [

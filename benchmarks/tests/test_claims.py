@@ -68,7 +68,7 @@ def test_table_gives_verdicts_and_names_the_runs_a_claim_waits_for(tmp_path, mon
     assert "`good`: -160.0 (seeds 100-102)" in good and "`bad`: -950.0 (seeds 100,101)" in good
     assert good.endswith("| **confirmed** |") and "+790.0 [" in good
     assert "`new`: not run" in waiting and waiting.endswith("| not judged (`new` missing; 2 seeds needed) |")
-    assert "`one`: -200.0 (seeds 100)" in single
+    assert "`one`: -200.0 (seed 100)" in single
     assert single.endswith("| not judged (`one` 1 seed, `new` missing; 2 seeds needed) |")
 
 
