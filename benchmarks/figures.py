@@ -60,9 +60,8 @@ def last_below(curve: pd.DataFrame, threshold: float) -> Optional[pd.Series]:
     """
     :param curve: Learning curve of one seed
     :param threshold: Return to reach
-    :return: The evaluation just before its first at or above ``threshold`` (the first one itself if that is
-        the curve's first evaluation), None if no evaluation reaches it: the run reached the threshold
-        between the two
+    :return: The evaluation just before its first at or above ``threshold``, so the run reached the threshold
+        between the two (the first one itself if it is the curve's first evaluation); None if none reaches it
     """
     reached = np.flatnonzero(curve.eval_mean.to_numpy() >= threshold)
     return None if reached.size == 0 else curve.iloc[max(reached[0] - 1, 0)]
