@@ -46,25 +46,28 @@ def solved_return(env: str) -> Optional[float]:
     return None if threshold is None else float(threshold)
 
 
+def crossing(curve: pd.DataFrame, threshold: float) -> Optional[tuple[pd.Series, pd.Series]]:
+    """
+    :param curve: Learning curve of one seed
+    :param threshold: Return to reach
+    :return: The evaluation just before its first at or above ``threshold`` and that first one, so the run reached
+        the threshold between the two (both the first one if it is the curve's first evaluation); None if none
+        reaches it
+    """
+    reached = np.flatnonzero(curve.eval_mean.to_numpy() >= threshold)
+    if reached.size == 0:
+        return None
+    return curve.iloc[max(reached[0] - 1, 0)], curve.iloc[reached[0]]
+
+
 def first_reaching(curve: pd.DataFrame, threshold: float) -> Optional[pd.Series]:
     """
     :param curve: Learning curve of one seed
     :param threshold: Return to reach
     :return: Its first evaluation at or above ``threshold``, None if none is
     """
-    reached = curve[curve.eval_mean >= threshold]
-    return None if reached.empty else reached.iloc[0]
-
-
-def last_below(curve: pd.DataFrame, threshold: float) -> Optional[pd.Series]:
-    """
-    :param curve: Learning curve of one seed
-    :param threshold: Return to reach
-    :return: The evaluation just before its first at or above ``threshold``, so the run reached the threshold
-        between the two (the first one itself if it is the curve's first evaluation); None if none reaches it
-    """
-    reached = np.flatnonzero(curve.eval_mean.to_numpy() >= threshold)
-    return None if reached.size == 0 else curve.iloc[max(reached[0] - 1, 0)]
+    found = crossing(curve, threshold)
+    return None if found is None else found[1]
 
 
 def parse_seeds(text: str) -> list[int]:

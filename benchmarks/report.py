@@ -626,21 +626,20 @@ def time_to_threshold(results: Path, summary: pd.DataFrame, env: str, algos: lis
         curves = load_curves(results, env, algo, sorted(rows.seed))
         period = steps_text(float(np.median(np.concatenate([np.diff(curve.env_steps) for curve in curves]))))
         for threshold in thresholds(env):
-            reaching = [curve for curve in curves if figures.first_reaching(curve, threshold) is not None]
-            if not reaching:
+            crossings = [found for curve in curves if (found := figures.crossing(curve, threshold)) is not None]
+            if not crossings:
                 lines.append(f"| `{algo}` | {threshold:g} | 0 of {len(curves)} | - | - | - | {period} | - |")
                 continue
-            firsts = [figures.first_reaching(curve, threshold) for curve in reaching]
-            cpu = np.array([first.cpu_s for first in firsts])
-            cpu_before = np.median([figures.last_below(curve, threshold).cpu_s for curve in reaching])
-            steps = np.array([first.env_steps for first in firsts])
+            cpu = np.array([first.cpu_s for _, first in crossings])
+            cpu_before = float(np.median([before.cpu_s for before, _ in crossings]))
+            steps = np.array([first.env_steps for _, first in crossings])
             if algo == "td3":
                 td3_median[threshold] = float(np.median(cpu))
             td3_cpu = td3_median.get(threshold)
             ratio = f"{np.median(cpu) / td3_cpu:.2f}" if td3_cpu else "-"
             ratio_before = f" ({cpu_before / td3_cpu:.2f})" if td3_cpu else ""
             lines.append(
-                f"| `{algo}` | {threshold:g} | {len(firsts)} of {len(curves)} | {np.median(cpu):.0f} "
+                f"| `{algo}` | {threshold:g} | {len(crossings)} of {len(curves)} | {np.median(cpu):.0f} "
                 f"[{cpu.min():.0f}, {cpu.max():.0f}] | {steps_text(float(np.median(steps)))} "
                 f"[{steps_text(float(steps.min()))}, {steps_text(float(steps.max()))}] | {ratio} | {period} | "
                 f"{cpu_before:.0f}{ratio_before} |"

@@ -414,10 +414,12 @@ def write_fake_run(results: Path, env: str, algo: str, seed: int, steps: list[in
 def test_first_reaching_and_the_evaluation_before():
     curve = pd.DataFrame(dict(env_steps=[0, 10, 20, 30], eval_mean=[-300.0, -250.0, -190.0, -210.0], cpu_s=[0, 1, 2, 3]))
     assert figures.first_reaching(curve, -200.0).env_steps == 20
-    assert figures.last_below(curve, -200.0).env_steps == 10
+    before, first = figures.crossing(curve, -200.0)
+    assert (before.env_steps, first.env_steps) == (10, 20)
     # reached at the first evaluation: nothing before it
-    assert figures.last_below(curve, -400.0).env_steps == 0
-    assert figures.first_reaching(curve, -100.0) is None and figures.last_below(curve, -100.0) is None
+    before, first = figures.crossing(curve, -400.0)
+    assert (before.env_steps, first.env_steps) == (0, 0)
+    assert figures.first_reaching(curve, -100.0) is None and figures.crossing(curve, -100.0) is None
 
 
 def test_report_headline_takes_the_test_seeds_only(tmp_path):
@@ -463,7 +465,7 @@ def test_report_headline_takes_the_test_seeds_only(tmp_path):
         curves = report.load_curves(results, "Pendulum-v1", algo, [100, 101, 102])
         cpu[algo] = float(np.median([figures.first_reaching(curve, -200.0).cpu_s for curve in curves]))
         # the evaluation before the first at -200 is the one before it in each curve
-        before[algo] = float(np.median([figures.last_below(curve, -200.0).cpu_s for curve in curves]))
+        before[algo] = float(np.median([figures.crossing(curve, -200.0)[0].cpu_s for curve in curves]))
         assert before[algo] == cpu[algo] - 1.5
         line[algo] = next(line for line in headline.splitlines() if line.startswith(f"| `{algo}` | -200 |"))
         assert "| 3 of 3 |" in line[algo] and f"| {cpu[algo]:.0f} [" in line[algo]
