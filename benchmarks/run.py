@@ -180,14 +180,18 @@ def matched_wall(spec: Spec, rows: list[dict[str, str]]) -> Optional[float]:
     :param rows: Rows of ``summary.csv``
     :return: The median training time of the finished ``match_wall`` runs of its suite on its env, so that every
         baseline seed trains as long as the first one did; before there is one, that of the suite's finished PCVF runs
-        on its env (a baseline at a fixed budget is neither); or None
+        on its env (a baseline at a fixed budget is neither); or None. Only the suite's own seeds count: a label's
+        rows from other seeds (development runs under the same key) ran under other conditions.
     """
     suite = next(specs for specs in SUITES.values() if spec in specs)
     walls: dict[bool, list[float]] = {True: [], False: []}
     for other in suite:
         if other.env == spec.env and (other.match_wall or other.key in PCVF_KEYS):
+            seeds = {str(seed) for seed in range(other.first_seed, other.first_seed + other.seeds)}
             walls[other.match_wall] += [
-                float(row["wall_s"]) for row in rows if row["env"] == spec.env and row["algo"] == other.name
+                float(row["wall_s"])
+                for row in rows
+                if row["env"] == spec.env and row["algo"] == other.name and row["seed"] in seeds
             ]
     matched = walls[True] or walls[False]
     return statistics.median(matched) if matched else None

@@ -313,15 +313,17 @@ def test_is_done_and_matched_wall():
     assert walled.is_done([{**row, "env_steps": "5000"}])
     td3 = next(spec for spec in SUITES["halfcheetah"] if spec.key == "td3")
     rows = [
-        dict(env="HalfCheetah-v5", algo=algo, wall_s=wall)
+        dict(env="HalfCheetah-v5", algo=algo, seed="100", wall_s=wall)
         for algo, wall in (("cmp_pcac", "100"), ("nstep_pcac", "300"), ("cmp_ss_pcac-norm_obs", "9"))
     ]
-    rows.append(dict(env="Pendulum-v1", algo="td3", wall_s="7"))
+    rows.append(dict(env="Pendulum-v1", algo="td3", seed="100", wall_s="7"))
     # A baseline at its own fixed budget (ARS at the zoo's 12.5M) is no PCVF run to match
-    rows.append(dict(env="HalfCheetah-v5", algo="ars-12M", wall_s="5"))
+    rows.append(dict(env="HalfCheetah-v5", algo="ars-12M", seed="100", wall_s="5"))
+    # Nor are development seeds run under the suite's labels
+    rows += [dict(env="HalfCheetah-v5", algo=algo, seed="0", wall_s="1") for algo in ("pcac", "td3")]
     assert matched_wall(td3, rows) == 200.0 and matched_wall(td3, []) is None
     # Once a baseline seed has finished, the others (PPO's too) train as long as it did, whatever PCVF runs finish since
-    rows.append(dict(env="HalfCheetah-v5", algo="td3", wall_s="150"))
+    rows.append(dict(env="HalfCheetah-v5", algo="td3", seed="100", wall_s="150"))
     ppo = next(spec for spec in SUITES["halfcheetah"] if spec.key == "ppo")
     assert matched_wall(td3, rows) == 150.0 and matched_wall(ppo, rows) == 150.0
     nstep = Run(
