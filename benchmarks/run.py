@@ -417,7 +417,10 @@ def plan(args: argparse.Namespace, summary_rows: list[dict[str, str]]) -> list[R
             args.max_wall if args.max_wall is not None else (matched_wall(spec, summary_rows) if spec.match_wall else None)
         )
         if spec.match_wall and max_wall is None:
-            print(f"skipping {spec.name} on {spec.env}: no finished PCVF run to match its wall-clock (or pass --max-wall)")
+            print(
+                f"skipping {spec.name} on {spec.env}: no finished PCVF run on the suite's seeds "
+                f"({spec.first_seed}-{spec.first_seed + spec.seeds - 1}) to match its wall-clock (or pass --max-wall)"
+            )
             continue
         seeds = args.seeds if args.seeds is not None else range(spec.first_seed, spec.first_seed + spec.seeds)
         runs += [
