@@ -187,7 +187,7 @@ def matched_wall(spec: Spec, rows: list[dict[str, str]]) -> Optional[float]:
     walls: dict[bool, list[float]] = {True: [], False: []}
     for other in suite:
         if other.env == spec.env and (other.match_wall or other.key in PCVF_KEYS):
-            seeds = {str(seed) for seed in range(other.first_seed, other.first_seed + other.seeds)}
+            seeds = {str(seed) for seed in other.seed_range}
             walls[other.match_wall] += [
                 float(row["wall_s"])
                 for row in rows
@@ -419,10 +419,10 @@ def plan(args: argparse.Namespace, summary_rows: list[dict[str, str]]) -> list[R
         if spec.match_wall and max_wall is None:
             print(
                 f"skipping {spec.name} on {spec.env}: no finished PCVF run on the suite's seeds "
-                f"({spec.first_seed}-{spec.first_seed + spec.seeds - 1}) to match its wall-clock (or pass --max-wall)"
+                f"({spec.seed_range[0]}-{spec.seed_range[-1]}) to match its wall-clock (or pass --max-wall)"
             )
             continue
-        seeds = args.seeds if args.seeds is not None else range(spec.first_seed, spec.first_seed + spec.seeds)
+        seeds = args.seeds if args.seeds is not None else spec.seed_range
         runs += [
             Run(
                 spec,

@@ -106,6 +106,11 @@ class Spec:
         """:return: The label, or the key when there is none"""
         return self.label or self.key
 
+    @property
+    def seed_range(self) -> range:
+        """:return: The suite's seeds, ``first_seed .. first_seed + seeds - 1``"""
+        return range(self.first_seed, self.first_seed + self.seeds)
+
 
 class SuiteError(ValueError):
     """A suite file that does not declare its runs as :class:`Spec` fields."""
