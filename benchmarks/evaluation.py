@@ -20,6 +20,13 @@ from benchmarks.checkpoint import CHECKPOINT_INTERVAL_S, Checkpoint, save_checkp
 CURVE_COLUMNS = ["env_steps", "wall_s", "eval_mean", "eval_std", "eval_episodes", "actors_mean", "cpu_s"]
 
 
+class TrainingTimeLimitReached(Exception):
+    """
+    Raised by :class:`TimedEvalCallback` when it is called again after it asked training to stop at the
+    training-time limit: an algorithm whose loop ignores a callback's ``False`` (sb3-contrib's ARS) stops there.
+    """
+
+
 class TimedEvalCallback(BaseCallback):
     """
     Evaluate deterministically at env step 0, then each time ``num_timesteps`` reaches the next
@@ -46,7 +53,8 @@ class TimedEvalCallback(BaseCallback):
     :param eval_freq: Evaluation period in env steps
     :param n_eval_episodes: Deterministic episodes per evaluation (per actor)
     :param curve_path: CSV file the rows go to (overwritten when training starts)
-    :param max_wall_s: Stop training once the training time reaches this many seconds (None: no limit)
+    :param max_wall_s: Stop training once the training time reaches this many seconds (None: no limit): the
+        callback returns ``False``, and raises :class:`TrainingTimeLimitReached` if it is called again after that
     :param verbose: Print each row when > 0
     :param checkpoints: Checkpoint folder of the run (None: no checkpoints)
     :param checkpoint_interval_s: Least training time between two checkpoints, in seconds
@@ -88,6 +96,7 @@ class TimedEvalCallback(BaseCallback):
         self._eval_cpu = 0.0
         self._next_eval = 0
         self._last_eval_step = -1
+        self._stop_requested = False
 
     def training_time(self) -> tuple[float, float]:
         """
@@ -132,7 +141,12 @@ class TimedEvalCallback(BaseCallback):
     def _on_step(self) -> bool:
         if self.num_timesteps >= self._next_eval:
             self._evaluate()
-        return self.max_wall_s is None or self.training_time()[0] < self.max_wall_s
+        if self.max_wall_s is None or self.training_time()[0] < self.max_wall_s:
+            return True
+        if self._stop_requested:
+            raise TrainingTimeLimitReached(f"training time reached --max-wall {self.max_wall_s} s")
+        self._stop_requested = True
+        return False
 
     def _on_training_end(self) -> None:
         if self.num_timesteps != self._last_eval_step:

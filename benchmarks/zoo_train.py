@@ -26,14 +26,16 @@ from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.vec_env import VecEnv
 
 from benchmarks.checkpoint import CHECKPOINT_INTERVAL_S, Checkpoint, latest_checkpoint
-from benchmarks.evaluation import TimedEvalCallback
+from benchmarks.evaluation import TimedEvalCallback, TrainingTimeLimitReached
 from sb3_pcvf.exp_manager import PCVFExperimentManager
 from sb3_pcvf.zoo import override, register
 
 
 class BenchmarkExperimentManager(PCVFExperimentManager):
     """
-    The sb3-pcvf experiment manager with the benchmark's evaluation callback.
+    The sb3-pcvf experiment manager with the benchmark's evaluation callback. An algorithm that trains on
+    past the callback's stop at the training-time limit (ARS) ends with the callback's exception: it is caught
+    here, the final evaluation runs and the zoo saves the model as at a normal end.
 
     :param args: Positional arguments of the zoo's ``ExperimentManager``
     :param curve_path: CSV file of the learning curve
@@ -64,24 +66,32 @@ class BenchmarkExperimentManager(PCVFExperimentManager):
         self.checkpoints = checkpoints
         self.checkpoint_interval_s = checkpoint_interval_s
         self.resume_from = resume_from
+        self.timed_eval: Optional[TimedEvalCallback] = None
 
     def create_callbacks(self) -> None:
         super().create_callbacks()
         eval_env = self.create_envs(self.n_eval_envs, eval_env=True)
-        self.callbacks.append(
-            TimedEvalCallback(
-                eval_env,
-                self.benchmark_eval_freq,
-                self.n_eval_episodes,
-                self.curve_path,
-                self.max_wall_s,
-                self.verbose,
-                checkpoints=self.checkpoints,
-                checkpoint_interval_s=self.checkpoint_interval_s,
-                env_id=str(self.env_name),
-                resume_from=self.resume_from,
-            )
+        self.timed_eval = TimedEvalCallback(
+            eval_env,
+            self.benchmark_eval_freq,
+            self.n_eval_episodes,
+            self.curve_path,
+            self.max_wall_s,
+            self.verbose,
+            checkpoints=self.checkpoints,
+            checkpoint_interval_s=self.checkpoint_interval_s,
+            env_id=str(self.env_name),
+            resume_from=self.resume_from,
         )
+        self.callbacks.append(self.timed_eval)
+
+    def learn(self, model: BaseAlgorithm) -> None:
+        try:
+            super().learn(model)
+        except TrainingTimeLimitReached:
+            assert self.timed_eval is not None
+            # SB3 ends training with the callbacks' on_training_end, which the exception skipped
+            self.timed_eval.on_training_end()
 
     def _load_pretrained_agent(self, hyperparams: dict[str, Any], env: VecEnv) -> BaseAlgorithm:
         model = super()._load_pretrained_agent(hyperparams, env)

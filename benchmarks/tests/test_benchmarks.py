@@ -19,6 +19,7 @@ pytest.importorskip("rl_zoo3", reason="the zoo extra is not installed: pip insta
 pytest.importorskip("rliable", reason="the bench extra is not installed: pip install -e .[bench]")
 
 from rl_zoo3.utils import StoreDict  # noqa: E402
+from sb3_contrib import ARS  # noqa: E402
 from stable_baselines3.common.save_util import load_from_pkl  # noqa: E402
 
 from benchmarks import figures, final_policies, report  # noqa: E402
@@ -396,6 +397,23 @@ def test_wall_limit_stops_training(tmp_path):
     model.learn(100_000, callback=callback)
     assert model.num_timesteps < 100_000
     assert int(read_csv(tmp_path / "curve.csv")[-1]["env_steps"]) == model.num_timesteps
+
+
+def test_wall_limit_stops_an_algorithm_that_ignores_the_callback(tmp_path):
+    # ARS's loop ignores the callback's False: without the stop it would train the whole 10M-step budget
+    curve = tmp_path / "curve.csv"
+    command = [
+        sys.executable, "-m", "benchmarks.zoo_train", "--curve", str(curve), "--max-wall", "3", "--algo", "ars",
+        "--env", "Pendulum-v1", "-n", "10000000", "--seed", "0", "--eval-freq", "2000", "--eval-episodes", "1",
+        "-f", str(tmp_path / "logs"), "--num-threads", "1",
+    ]  # fmt: skip
+    result = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stdout + result.stderr
+    last = read_csv(curve)[-1]
+    # Stopped one env step after the limit, evaluated there and saved as at a normal end
+    assert 3.0 <= float(last["wall_s"]) < 4.0
+    (saved,) = (tmp_path / "logs" / "ars").glob("Pendulum-v1_*/Pendulum-v1.zip")
+    assert ARS.load(saved).num_timesteps == int(last["env_steps"]) < 10_000_000
 
 
 def write_fake_run(results: Path, env: str, algo: str, seed: int, steps: list[int], final: float) -> dict:
